@@ -1,0 +1,142 @@
+"""The ``comcore`` command: a thin layer over the library.
+
+Exit codes: 0 success; 1 a valid scenario that cannot be solved (or a plan that
+fails ``check``); 2 bad input (one line naming the file, the field, the problem).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from comcore import __version__
+from comcore.errors import ComcoreError, InputError, NoPathError
+from comcore.io.scenario_file import load_scenario
+from comcore.io.solution_file import read_solution, read_solution_paths, solution_json, write_solution
+from comcore.model.scenario import Scenario
+from comcore.planning.solver import solve
+from comcore.planning.validate import validate_plan
+from comcore.report import summary_lines
+
+__all__ = ["main"]
+
+EXIT_OK, EXIT_UNSOLVED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="comcore", description="COLREGs-compliant conflict resolution for ASV fleets.")
+    p.add_argument("--version", action="version", version=f"comcore {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    s = sub.add_parser("solve", help="plan scenario files and write comcore.solution/1 JSON")
+    s.add_argument("scenarios", nargs="+", metavar="SCENARIO")
+    s.add_argument("-o", "--out", metavar="OUT", help="a file for one scenario, a folder for several")
+    s.add_argument("--json", action="store_true", help="print the solution JSON instead of a summary")
+    s.add_argument("--max-iterations", type=int, metavar="N", help="bound on solution-list nodes")
+
+    c = sub.add_parser("check", help="validate a solution file against its scenario")
+    c.add_argument("scenario", metavar="SCENARIO")
+    c.add_argument("solution", metavar="SOLUTION")
+
+    d = sub.add_parser("demo", help="solve and draw the paper's scenarios")
+    d.add_argument("--out", default="comcore-demo", metavar="DIR", help="folder for figures (default ./comcore-demo)")
+
+    pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
+    pl.add_argument("scenario", metavar="SCENARIO")
+    pl.add_argument("solution", nargs="?", metavar="SOLUTION")
+    pl.add_argument("-o", "--out", required=True, metavar="FIG.png")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return int(_COMMANDS[args.command](args))
+    except InputError as exc:
+        print(f"comcore: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except ComcoreError as exc:
+        print(f"comcore: {exc}", file=sys.stderr)
+        return EXIT_UNSOLVED
+
+
+def _solve(args: argparse.Namespace) -> int:
+    if args.max_iterations is not None and args.max_iterations < 0:
+        raise InputError("--max-iterations", None, "must be a non-negative integer")
+    scenarios = [load_scenario(p) for p in args.scenarios]  # all checked before anything is written
+    targets = _targets(args.out, scenarios)
+    code = EXIT_OK
+    for scenario in scenarios:
+        try:
+            solution = solve(scenario, max_iterations=args.max_iterations)
+        except NoPathError as exc:
+            print(f"comcore: {scenario.name}: unsolvable: {exc}", file=sys.stderr)
+            code = EXIT_UNSOLVED
+            continue
+        if scenario.name in targets:
+            write_solution(solution, targets[scenario.name])
+        if args.json:
+            sys.stdout.write(solution_json(solution))
+        else:
+            print("\n".join(summary_lines(scenario, solution)))
+        if not solution.solved:
+            for u in solution.unresolved:
+                print(f"comcore: {scenario.name}: unresolved: {u.conflict.describe()}: {u.reason}", file=sys.stderr)
+            code = EXIT_UNSOLVED
+    return code
+
+
+def _targets(out: str | None, scenarios: list[Scenario]) -> dict[str, Path]:
+    if out is None:
+        return {}
+    target = Path(out)
+    if len(scenarios) == 1 and not target.is_dir() and not out.endswith(("/", "\\")):
+        return {scenarios[0].name: target}
+    if target.exists() and not target.is_dir():
+        raise InputError(out, None, "must be a folder when several scenarios are solved")
+    names: dict[str, Path] = {}
+    for sc in scenarios:
+        if sc.name in names:
+            raise InputError(out, None, f"two scenarios are named {sc.name!r}; their solution files would collide")
+        names[sc.name] = target / f"{sc.name}.json"
+    return names
+
+
+def _check(args: argparse.Namespace) -> int:
+    scenario = load_scenario(args.scenario)
+    _, paths = read_solution_paths(args.solution)
+    problems = validate_plan(scenario, paths)
+    if not problems:
+        print(f"{args.solution}: valid plan for {scenario.name} ({len(paths)} vessels)")
+        return EXIT_OK
+    print(f"{args.solution}: INVALID plan for {scenario.name}: {len(problems)} problem(s)")
+    for p in problems:
+        print(f"  {p.message}")
+    return EXIT_UNSOLVED
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from comcore.demo import run_demo
+
+    return EXIT_UNSOLVED if run_demo(Path(args.out)) else EXIT_OK
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from comcore.viz.figure import save_plan_figure
+
+    scenario = load_scenario(args.scenario)
+    solution = None
+    if args.solution:
+        solution = read_solution(args.solution)
+    save_plan_figure(args.out, scenario, solution)
+    print(f"wrote {args.out}")
+    return EXIT_OK
+
+
+_COMMANDS = {"solve": _solve, "check": _check, "demo": _demo, "plot": _plot}
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

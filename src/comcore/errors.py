@@ -1,0 +1,47 @@
+"""The exception hierarchy: every failure comcore reports is a :class:`ComcoreError`.
+
+The command line turns these into one readable line and an exit code; nothing
+else in the package catches broadly.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "ComcoreError",
+    "InputError",
+    "ScenarioError",
+    "SolutionFileError",
+    "NoPathError",
+]
+
+
+class ComcoreError(Exception):
+    """Base class of every error comcore raises on purpose."""
+
+
+class InputError(ComcoreError):
+    """A file the user gave is unusable: names the file, the field and the problem."""
+
+    def __init__(self, source: str, field: str | None, problem: str) -> None:
+        self.source = source
+        self.field = field
+        self.problem = problem
+        where = f"{source}: {field}: " if field else f"{source}: "
+        super().__init__(where + problem)
+
+
+class ScenarioError(InputError):
+    """A scenario file or mapping breaks the schema or the rules of SPEC §1."""
+
+
+class SolutionFileError(InputError):
+    """A solution file cannot be read as ``comcore.solution/1``."""
+
+
+class NoPathError(ComcoreError):
+    """Phase 1 found no path for a vessel: the scenario is valid but cannot be solved."""
+
+    def __init__(self, vessel_id: str, reason: str) -> None:
+        self.vessel_id = vessel_id
+        self.reason = reason
+        super().__init__(f"vessel {vessel_id!r}: {reason}")

@@ -1,0 +1,190 @@
+"""Scenario files (YAML, or JSON with the same schema) into :class:`Scenario`.
+
+The one place a scenario mapping is checked. Every problem raises
+:class:`~comcore.errors.ScenarioError` naming the file, the field (``grid.width``,
+``vessels[2].start``) and the problem. Unknown keys are errors.
+
+>>> sc = scenario_from_mapping({"grid": {"width": 7, "height": 7},
+...     "vessels": [{"id": "red", "start": [0, 3], "goal": [6, 3], "heading": "E"}]}, "x.yaml")
+>>> sc.name, sc.vessels[0].heading, sc.grid.cell_size
+('x', <Heading.E: 1>, 10.0)
+>>> scenario_from_mapping({"grid": {"width": 7, "height": 7, "colour": 1}, "vessels": []}, "x.yaml")
+Traceback (most recent call last):
+...
+comcore.errors.ScenarioError: x.yaml: grid: unknown key 'colour' (allowed: cell_size, height, obstacles, width)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any
+
+from comcore.errors import ScenarioError
+from comcore.io.documents import read_document
+from comcore.model.geometry import Cell, Heading
+from comcore.model.grid import MAX_SIDE, Grid
+from comcore.model.scenario import AtGoal, Scenario
+from comcore.model.vessel import Vessel
+
+__all__ = ["load_scenario", "scenario_from_mapping", "scenario_to_mapping"]
+
+_TOP_KEYS = {"name", "grid", "at_goal", "vessels"}
+_GRID_KEYS = {"width", "height", "cell_size", "obstacles"}
+_VESSEL_KEYS = {"id", "start", "goal", "heading", "meta"}
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and check a scenario file (``.json`` as JSON, otherwise YAML)."""
+    p = Path(path)
+    data = read_document(p, error=ScenarioError)
+    return scenario_from_mapping(data, str(p), default_name=p.stem)
+
+
+class _Checker:
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, field: str | None, problem: str) -> ScenarioError:
+        return ScenarioError(self.source, field, problem)
+
+    def mapping(self, value: Any, field: str | None, allowed: set[str]) -> Mapping[str, Any]:
+        if not isinstance(value, Mapping):
+            raise self.fail(field, f"must be a mapping, not {_kind(value)}")
+        for key in value:
+            if key not in allowed:
+                raise self.fail(field, f"unknown key {key!r} (allowed: {', '.join(sorted(allowed))})")
+        return value
+
+    def integer(self, value: Any, field: str, *, low: int, high: int) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(field, f"must be an integer, not {_kind(value)}")
+        if not low <= value <= high:
+            raise self.fail(field, f"must be between {low} and {high}, not {value}")
+        return value
+
+    def cell(self, value: Any, field: str, grid: Grid | None = None) -> Cell:
+        if (
+            not isinstance(value, (list, tuple))
+            or len(value) != 2
+            or any(isinstance(c, bool) or not isinstance(c, int) for c in value)
+        ):
+            raise self.fail(field, f"must be two integers [x, y], not {value!r}")
+        cell = (value[0], value[1])
+        if grid is not None and not grid.contains(cell):
+            raise self.fail(field, f"{list(cell)} is off the {grid.width}x{grid.height} grid")
+        return cell
+
+
+def scenario_from_mapping(data: Any, source: str, *, default_name: str | None = None) -> Scenario:
+    """Check a parsed scenario document and build the :class:`Scenario`."""
+    ck = _Checker(source)
+    if data is None:
+        raise ck.fail(None, "the file is empty")
+    top = ck.mapping(data, None, _TOP_KEYS)
+    name = top.get("name", default_name if default_name is not None else Path(source).stem)
+    if not isinstance(name, str) or not name.strip():
+        raise ck.fail("name", "must be a non-empty string")
+    if "grid" not in top:
+        raise ck.fail("grid", "missing (a mapping with width and height)")
+    grid = _grid(ck, top["grid"])
+    at_goal_raw = top.get("at_goal", "leave")
+    try:
+        at_goal = AtGoal(at_goal_raw)
+    except ValueError:
+        raise ck.fail("at_goal", f"must be 'leave' or 'stay', not {at_goal_raw!r}") from None
+    if "vessels" not in top:
+        raise ck.fail("vessels", "missing (a list of at least one vessel)")
+    raw_vessels = top["vessels"]
+    if not isinstance(raw_vessels, list) or not raw_vessels:
+        raise ck.fail("vessels", "must be a non-empty list of vessels")
+    vessels = [_vessel(ck, raw, f"vessels[{k}]", grid) for k, raw in enumerate(raw_vessels)]
+    _check_fleet(ck, vessels)
+    return Scenario(name=name, grid=grid, vessels=tuple(vessels), at_goal=at_goal)
+
+
+def _grid(ck: _Checker, raw: Any) -> Grid:
+    g = ck.mapping(raw, "grid", _GRID_KEYS)
+    for key in ("width", "height"):
+        if key not in g:
+            raise ck.fail(f"grid.{key}", "missing")
+    width = ck.integer(g["width"], "grid.width", low=1, high=MAX_SIDE)
+    height = ck.integer(g["height"], "grid.height", low=1, high=MAX_SIDE)
+    size = g.get("cell_size", 10)
+    if isinstance(size, bool) or not isinstance(size, (int, float)) or not math.isfinite(size) or size <= 0:
+        raise ck.fail("grid.cell_size", f"must be a positive number of metres, not {size!r}")
+    bare = Grid(width, height, float(size))
+    raw_obstacles = g.get("obstacles", [])
+    if not isinstance(raw_obstacles, list):
+        raise ck.fail("grid.obstacles", f"must be a list of [x, y] cells, not {_kind(raw_obstacles)}")
+    obstacles = frozenset(ck.cell(c, f"grid.obstacles[{k}]", bare) for k, c in enumerate(raw_obstacles))
+    return Grid(width, height, float(size), obstacles)
+
+
+def _vessel(ck: _Checker, raw: Any, field: str, grid: Grid) -> Vessel:
+    v = ck.mapping(raw, field, _VESSEL_KEYS)
+    for key in ("id", "start", "goal"):
+        if key not in v:
+            raise ck.fail(f"{field}.{key}", "missing")
+    vid = v["id"]
+    if isinstance(vid, bool) or not isinstance(vid, (str, int)) or not str(vid).strip():
+        raise ck.fail(f"{field}.id", f"must be a non-empty string or integer, not {vid!r}")
+    cells = {}
+    for key in ("start", "goal"):
+        cell = ck.cell(v[key], f"{field}.{key}", grid)
+        if cell in grid.obstacles:
+            raise ck.fail(f"{field}.{key}", f"{list(cell)} is on land (an obstacle)")
+        cells[key] = cell
+    heading = None
+    if v.get("heading") is not None:
+        try:
+            heading = Heading[v["heading"]] if isinstance(v["heading"], str) else None
+        except KeyError:
+            heading = None
+        if heading is None:
+            raise ck.fail(f"{field}.heading", f"must be one of N, E, S, W, not {v['heading']!r}")
+    meta = v.get("meta", {})
+    if not isinstance(meta, Mapping):
+        raise ck.fail(f"{field}.meta", f"must be a mapping, not {_kind(meta)}")
+    return Vessel(str(vid), cells["start"], cells["goal"], heading, MappingProxyType(dict(meta)))
+
+
+def _check_fleet(ck: _Checker, vessels: list[Vessel]) -> None:
+    ids: dict[str, int] = {}
+    starts: dict[Cell, int] = {}
+    for k, v in enumerate(vessels):
+        if v.id in ids:
+            raise ck.fail(f"vessels[{k}].id", f"duplicate id {v.id!r} (also vessels[{ids[v.id]}])")
+        ids[v.id] = k
+        if v.start in starts:
+            other = vessels[starts[v.start]].id
+            raise ck.fail(
+                f"vessels[{k}].start",
+                f"{list(v.start)} is also the start of {other!r}: two vessels cannot start in one cell",
+            )
+        starts[v.start] = k
+
+
+def scenario_to_mapping(scenario: Scenario) -> dict[str, Any]:
+    """The scenario as a mapping that :func:`scenario_from_mapping` reads back."""
+    g = scenario.grid
+    grid: dict[str, Any] = {"width": g.width, "height": g.height, "cell_size": g.cell_size}
+    if g.obstacles:
+        grid["obstacles"] = [list(c) for c in sorted(g.obstacles)]
+    vessels = []
+    for v in scenario.vessels:
+        d: dict[str, Any] = {"id": v.id, "start": list(v.start), "goal": list(v.goal)}
+        if v.heading is not None:
+            d["heading"] = v.heading.name
+        if v.meta:
+            d["meta"] = dict(v.meta)
+        vessels.append(d)
+    return {"name": scenario.name, "grid": grid, "at_goal": scenario.at_goal.value, "vessels": vessels}
+
+
+def _kind(value: Any) -> str:
+    return {dict: "a mapping", list: "a list", str: "a string", bool: "a boolean", type(None): "empty"}.get(
+        type(value), type(value).__name__
+    )

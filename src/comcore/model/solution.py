@@ -1,0 +1,159 @@
+"""What the planner returns: the paths, the encounters it resolved, and the solution list."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from comcore.model.conflict import Conflict, ConflictKind, Path
+from comcore.model.geometry import Cell
+
+__all__ = ["Encounter", "Node", "Solution", "Splice", "Status", "Unresolved", "FORMAT"]
+
+FORMAT = "comcore.solution/1"
+
+
+class Status:
+    """The two answers a plan can have."""
+
+    SOLVED = "solved"
+    UNRESOLVED = "unresolved"
+
+
+@dataclass(frozen=True)
+class Encounter:
+    """A conflict as a COLREGs situation, with the roles and the manoeuvre applied.
+
+    ``type`` is ``head-on`` or ``crossing``; in a crossing ``give_way`` and
+    ``stand_on`` name the vessels. ``vessels`` is sorted.
+    """
+
+    time: int
+    cell: Cell
+    vessels: tuple[str, str]
+    type: str
+    give_way: str | None
+    stand_on: str | None
+    rules: tuple[str, ...]
+    manoeuvre: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "time": self.time,
+            "cell": list(self.cell),
+            "vessels": list(self.vessels),
+            "type": self.type,
+            "give_way": self.give_way,
+            "stand_on": self.stand_on,
+            "rules": list(self.rules),
+            "manoeuvre": self.manoeuvre,
+        }
+
+
+@dataclass(frozen=True)
+class Unresolved:
+    """A conflict the planner could not resolve, and why.
+
+    ``type`` is the situation where it could be classified (``head-on``,
+    ``crossing``), else ``unclassified``.
+    """
+
+    conflict: Conflict
+    type: str
+    give_way: str | None
+    stand_on: str | None
+    reason: str
+
+    def to_dict(self) -> dict[str, Any]:
+        c = self.conflict
+        out: dict[str, Any] = {
+            "time": c.time,
+            "cell": list(c.cell),
+            "vessels": list(c.vessels),
+            "type": self.type,
+            "give_way": self.give_way,
+            "stand_on": self.stand_on,
+            "rules": [],
+            "manoeuvre": None,
+            "conflict": c.kind.value,
+            "reason": self.reason,
+        }
+        if c.kind is ConflictKind.SWAP:
+            out["other_cell"] = list(c.other_cell or ())
+        return out
+
+
+@dataclass(frozen=True)
+class Splice:
+    """``path[start : start + len(removed)]`` was replaced by ``inserted``."""
+
+    vessel: str
+    start: int
+    removed: tuple[Cell, ...]
+    inserted: tuple[Cell, ...]
+
+    def apply(self, path: Path) -> Path:
+        end = self.start + len(self.removed)
+        return path[: self.start] + self.inserted + path[end:]
+
+
+@dataclass(frozen=True)
+class Node:
+    """One node of the solution list: the conflict its paths hold and how it was resolved.
+
+    Node 0 holds the phase-1 paths; applying node ``k``'s ``splices`` to its paths
+    gives node ``k+1``'s. The goal node has ``conflict=None`` and no splices.
+    """
+
+    index: int
+    conflict: Conflict | None = None
+    encounter: Encounter | None = None
+    splices: tuple[Splice, ...] = ()
+
+
+@dataclass(frozen=True)
+class Solution:
+    """The answer for one scenario. ``to_dict()`` is the ``comcore.solution/1`` JSON."""
+
+    scenario: str
+    status: str
+    paths: dict[str, Path]
+    initial_paths: dict[str, Path]
+    encounters: tuple[Encounter, ...] = ()
+    unresolved: tuple[Unresolved, ...] = ()
+    iterations: int = 0
+    timing: dict[str, float] = field(default_factory=dict)
+    nodes: tuple[Node, ...] = ()
+
+    @property
+    def solved(self) -> bool:
+        return self.status == Status.SOLVED
+
+    def steps_added(self) -> dict[str, int]:
+        """Per vessel, how many steps the resolved path is longer than its phase-1 path."""
+        return {v: len(p) - len(self.initial_paths[v]) for v, p in self.paths.items()}
+
+    def node_paths(self, index: int) -> dict[str, Path]:
+        """The paths held by solution-list node ``index`` (replayed from node 0)."""
+        paths = dict(self.initial_paths)
+        for node in self.nodes[:index]:
+            for s in node.splices:
+                paths[s.vessel] = s.apply(paths[s.vessel])
+        return paths
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "format": FORMAT,
+            "scenario": self.scenario,
+            "status": self.status,
+            "paths": _paths_json(self.paths),
+            "initial_paths": _paths_json(self.initial_paths),
+            "encounters": [e.to_dict() for e in self.encounters],
+            "unresolved": [u.to_dict() for u in self.unresolved],
+            "iterations": self.iterations,
+            "timing": dict(self.timing),
+        }
+
+
+def _paths_json(paths: dict[str, Path]) -> dict[str, list[list[int]]]:
+    return {v: [list(c) for c in p] for v, p in sorted(paths.items())}

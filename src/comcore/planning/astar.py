@@ -1,0 +1,103 @@
+"""Phase 1: an optimal heading-aware path per vessel (SPEC §2).
+
+A* over states ``(cell, heading)``; from heading ``h`` a vessel moves forward, to
+port or to starboard, never back into the cell it came from. Unit cost per move,
+Manhattan heuristic (consistent, so the first expansion of a state is optimal).
+
+Ties are broken deterministically: lower ``f`` first, then the deeper node
+(higher ``g``: it heads for the goal instead of widening the frontier), then the
+order of generation, with moves tried forward, starboard, port. The search is
+bounded by the number of states, ``5 · width · height``.
+
+>>> from comcore.model import Grid, Vessel, Heading
+>>> HeadingAStar().find_path(Grid(7, 7), Vessel("red", (0, 3), (6, 3), Heading.E))
+((0, 3), (1, 3), (2, 3), (3, 3), (4, 3), (5, 3), (6, 3))
+"""
+
+from __future__ import annotations
+
+from heapq import heappop, heappush
+from typing import Protocol
+
+from comcore.errors import NoPathError
+from comcore.model.conflict import Path
+from comcore.model.geometry import DELTAS
+from comcore.model.grid import Grid
+from comcore.model.vessel import Vessel
+
+__all__ = ["PathFinder", "HeadingAStar", "plan_all"]
+
+_FREE = 4  # the heading slot of a start state with no heading: every move allowed
+# Moves from each heading: forward, starboard, port (never the reciprocal).
+_MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
+
+
+class PathFinder(Protocol):
+    """Anything that finds one vessel's path on a grid; raises :class:`NoPathError`."""
+
+    def find_path(self, grid: Grid, vessel: Vessel) -> Path: ...
+
+
+class HeadingAStar:
+    """The default phase-1 planner."""
+
+    def find_path(self, grid: Grid, vessel: Vessel) -> Path:
+        width, height = grid.width, grid.height
+        blocked = {x + y * width for x, y in grid.obstacles}
+        sx, sy = vessel.start
+        gx, gy = vessel.goal
+        if vessel.start == vessel.goal:
+            return (vessel.start,)
+        start = (sx + sy * width) * 5 + (_FREE if vessel.heading is None else int(vessel.heading))
+        g_score = {start: 0}
+        parent: dict[int, int] = {}
+        closed: set[int] = set()
+        heap = [(abs(gx - sx) + abs(gy - sy), 0, 0, start)]
+        counter = 0
+        while heap:
+            _, neg_g, _, state = heappop(heap)
+            if state in closed:
+                continue
+            closed.add(state)
+            idx, h = divmod(state, 5)
+            y, x = divmod(idx, width)
+            if x == gx and y == gy:
+                return _reconstruct(state, parent, width)
+            g = -neg_g + 1
+            for nh in _MOVES[h]:
+                dx, dy = DELTAS[nh]
+                nx, ny = x + dx, y + dy
+                if not (0 <= nx < width and 0 <= ny < height):
+                    continue
+                nidx = nx + ny * width
+                if nidx in blocked:
+                    continue
+                nstate = nidx * 5 + nh
+                if nstate in closed or g_score.get(nstate, g + 1) <= g:
+                    continue
+                g_score[nstate] = g
+                parent[nstate] = state
+                counter += 1
+                heappush(heap, (g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate))
+        raise NoPathError(
+            vessel.id,
+            f"no path from {list(vessel.start)} to {list(vessel.goal)}"
+            + ("" if vessel.heading is None else f" starting on heading {vessel.heading.name}"),
+        )
+
+
+def _reconstruct(state: int, parent: dict[int, int], width: int) -> Path:
+    cells = []
+    while True:
+        y, x = divmod(state // 5, width)
+        cells.append((x, y))
+        if state not in parent:
+            break
+        state = parent[state]
+    return tuple(reversed(cells))
+
+
+def plan_all(grid: Grid, vessels: tuple[Vessel, ...], finder: PathFinder | None = None) -> dict[str, Path]:
+    """Phase 1 for a fleet: ``{vessel id: path}`` in id order."""
+    finder = finder or HeadingAStar()
+    return {v.id: finder.find_path(grid, v) for v in sorted(vessels, key=lambda v: v.id)}

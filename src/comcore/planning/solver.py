@@ -1,0 +1,109 @@
+"""Phase 2: the solution list (SPEC §2).
+
+Node 0 holds the phase-1 paths. Each node finds the earliest conflict, resolves it
+with :func:`~comcore.planning.resolve.resolve` and hands the spliced paths to a
+child; a node without conflict is the goal node.
+
+Termination: the loop runs at most ``max_iterations`` nodes (default
+``100 + 20 × vessels``) and stops as soon as a node's paths equal an earlier
+node's (the list would cycle). Either way the answer is ``unresolved`` with the
+conflict that was being worked on named; a plan is reported ``solved`` only after
+it passes the validator.
+
+>>> from comcore.model import Grid, Scenario, Vessel, Heading
+>>> sc = Scenario("head-on", Grid(7, 7), (
+...     Vessel("red", (0, 3), (6, 3), Heading.E), Vessel("blue", (6, 3), (0, 3), Heading.W)))
+>>> sol = solve(sc)
+>>> sol.status, sol.paths["red"]
+('solved', ((0, 3), (1, 3), (2, 3), (2, 2), (3, 2), (4, 2), (4, 3), (5, 3), (6, 3)))
+"""
+
+from __future__ import annotations
+
+import time
+
+from comcore.errors import ComcoreError
+from comcore.model.conflict import Path
+from comcore.model.scenario import Scenario
+from comcore.model.solution import Node, Solution, Status, Unresolved
+from comcore.planning.astar import PathFinder, plan_all
+from comcore.planning.conflicts import earliest_conflict
+from comcore.planning.resolve import UNCLASSIFIED, Resolution, resolve
+from comcore.planning.validate import validate_plan
+
+__all__ = ["solve", "default_max_iterations"]
+
+
+def default_max_iterations(n_vessels: int) -> int:
+    """The default bound on solution-list nodes."""
+    return 100 + 20 * n_vessels
+
+
+def solve(scenario: Scenario, *, path_finder: PathFinder | None = None, max_iterations: int | None = None) -> Solution:
+    """Plan the fleet of ``scenario``: phase 1, then the solution list.
+
+    Raises :class:`~comcore.errors.NoPathError` when a vessel's goal cannot be reached.
+    """
+    t0 = time.perf_counter()
+    initial = plan_all(scenario.grid, scenario.vessels, path_finder)
+    t1 = time.perf_counter()
+    bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
+    vessels = {v.id: v for v in scenario.vessels}
+    paths = dict(initial)
+    nodes: list[Node] = []
+    encounters = []
+    unresolved: list[Unresolved] = []
+    seen = {_state(paths)}
+    while True:
+        conflict = earliest_conflict(paths, scenario.at_goal)
+        if conflict is None:
+            nodes.append(Node(len(nodes)))
+            break
+        if len(nodes) >= bound:
+            unresolved.append(
+                Unresolved(conflict, UNCLASSIFIED, None, None, f"iteration bound reached ({bound} nodes)")
+            )
+            break
+        outcome = resolve(scenario.grid, vessels, paths, conflict, scenario.at_goal)
+        if not isinstance(outcome, Resolution):
+            unresolved.append(outcome)
+            break
+        nodes.append(Node(len(nodes), conflict, outcome.encounter, outcome.splices))
+        encounters.append(outcome.encounter)
+        for s in outcome.splices:
+            paths[s.vessel] = s.apply(paths[s.vessel])
+        state = _state(paths)
+        if state in seen:
+            unresolved.append(
+                Unresolved(
+                    conflict,
+                    outcome.encounter.type,
+                    outcome.encounter.give_way,
+                    outcome.encounter.stand_on,
+                    "cycle: this resolution returns to an earlier node's paths",
+                )
+            )
+            break
+        seen.add(state)
+    t2 = time.perf_counter()
+    status = Status.UNRESOLVED if unresolved else Status.SOLVED
+    if status == Status.SOLVED:
+        problems = validate_plan(scenario, paths)
+        if problems:
+            raise ComcoreError(f"internal error: a conflict-free plan failed validation: {problems[0].message}")
+    return Solution(
+        scenario=scenario.name,
+        status=status,
+        paths=paths,
+        initial_paths=initial,
+        encounters=tuple(encounters),
+        unresolved=tuple(unresolved),
+        iterations=len(encounters),
+        timing={"phase1_s": round(t1 - t0, 6), "phase2_s": round(t2 - t1, 6)},
+        nodes=tuple(nodes),
+    )
+
+
+def _state(paths: dict[str, Path]) -> int:
+    # Paths are tuples of int tuples: their hash does not depend on PYTHONHASHSEED.
+    return hash(tuple(paths[v] for v in sorted(paths)))

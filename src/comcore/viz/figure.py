@@ -1,0 +1,186 @@
+"""The paper-style plan figure: north-up, metres on the axes (SPEC §1).
+
+Grid lines at cell edges, land shaded, starts ●, goals +, phase-1 paths dashed,
+resolved paths solid, and every resolved encounter's conflict cell and 3×3
+collision grid outlined with its type and roles.
+"""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from comcore.io.atomic import write_bytes_atomic
+from comcore.model.scenario import Scenario
+from comcore.model.solution import Solution
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+__all__ = ["draw_plan", "save_plan_figure", "vessel_colours"]
+
+_PALETTE = (
+    "tab:red",
+    "tab:blue",
+    "tab:green",
+    "tab:orange",
+    "tab:purple",
+    "tab:brown",
+    "tab:pink",
+    "tab:olive",
+    "tab:cyan",
+    "tab:gray",
+)
+
+
+def vessel_colours(ids: list[str]) -> dict[str, Any]:
+    """A colour per vessel: its id when that names a colour (``red``), else the palette in id order."""
+    from matplotlib.colors import is_color_like
+
+    out: dict[str, Any] = {}
+    k = 0
+    for vid in sorted(ids):
+        if is_color_like(vid) and vid not in ("none",):
+            out[vid] = vid
+        else:
+            out[vid] = _PALETTE[k % len(_PALETTE)]
+            k += 1
+    return out
+
+
+def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *, title: str | None = None) -> None:
+    """Draw ``scenario`` (and ``solution`` if given) on ``ax``."""
+    from matplotlib.patches import Rectangle
+
+    g = scenario.grid
+    L = g.cell_size
+    W, H = g.width * L, g.height * L
+    ax.set_xlim(0, W)
+    ax.set_ylim(0, H)  # y grows north: north-up
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    if g.width <= 64 and g.height <= 64:
+        ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
+        ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
+        ax.grid(which="minor", color="0.85", linewidth=0.6)
+    ax.tick_params(which="minor", length=0)
+    for x, y in sorted(g.obstacles):
+        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="0.55", edgecolor="0.4", linewidth=0.5, zorder=1))
+    ids = [v.id for v in scenario.vessels]
+    colours = vessel_colours(ids)
+    n = len(ids)
+    offsets = {vid: ((k - (n - 1) / 2) * min(0.05, 0.4 / max(n, 1))) * L for k, vid in enumerate(ids)}
+    if solution is not None:
+        _draw_encounters(ax, solution, L)
+    for v in scenario.vessels:
+        c = colours[v.id]
+        off = offsets[v.id]
+        if solution is not None:
+            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=1.2, alpha=0.55)
+            _line(ax, solution.paths[v.id], L, off, color=c, linestyle="-", linewidth=2.2, label=v.id)
+        sx, sy = g.centre_m(v.start)
+        gx, gy = g.centre_m(v.goal)
+        ax.plot(sx, sy, "o", color=c, markersize=9, zorder=5, markeredgecolor="black", markeredgewidth=0.6)
+        ax.plot(gx, gy, "+", color=c, markersize=14, markeredgewidth=2.5, zorder=5)
+        if v.heading is not None:
+            dx, dy = v.heading.delta
+            ax.annotate(
+                "",
+                xy=(sx + 0.42 * L * dx, sy + 0.42 * L * dy),
+                xytext=(sx, sy),
+                arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.5},
+                zorder=6,
+            )
+    ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
+    if solution is not None and n <= 12:
+        ax.legend(
+            loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title="vessels", title_fontsize=8, frameon=False
+        )
+    ax.set_title(title or _title(scenario, solution), fontsize=10)
+
+
+def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **kw: Any) -> None:
+    xs = [(x + 0.5) * L + off for x, _ in path]
+    ys = [(y + 0.5) * L + off for _, y in path]
+    ax.plot(xs, ys, zorder=3, solid_capstyle="round", **kw)
+
+
+def _draw_encounters(ax: Axes, solution: Solution, L: float) -> None:
+    from matplotlib.patches import Rectangle
+
+    terse = len(solution.encounters) > 3  # many encounters: number the cells, list them beside the plot
+    by_cell: dict[tuple[int, int], list[int]] = {}
+    for k, e in enumerate(solution.encounters, start=1):
+        x, y = e.cell
+        by_cell.setdefault(e.cell, []).append(k)
+        ax.add_patch(
+            Rectangle(
+                ((x - 1) * L, (y - 1) * L),
+                3 * L,
+                3 * L,
+                fill=False,
+                edgecolor="goldenrod",
+                linestyle=":",
+                linewidth=1.2,
+                zorder=2,
+            )
+        )
+        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="gold", alpha=0.35, edgecolor="goldenrod", zorder=2))
+    for (x, y), ks in by_cell.items():
+        if terse:
+            label = ",".join(map(str, ks))
+        else:
+            label = "\n".join(_encounter_label(k, solution.encounters[k - 1]) for k in ks)
+        ax.text(
+            (x + 0.5) * L,
+            (y + 0.5) * L,
+            label,
+            ha="center",
+            va="center",
+            fontsize=6.5 if terse else 5.5,
+            zorder=7,
+            bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "alpha": 0.75, "linewidth": 0},
+        )
+    if terse:
+        listing = "\n".join(_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters, 1))
+        ax.text(1.02, 0.0, listing, transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5)
+    for u in solution.unresolved:
+        x, y = u.conflict.cell
+        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="none", edgecolor="crimson", linewidth=2, zorder=7))
+        ax.text((x + 0.5) * L, (y + 1.05) * L, "unresolved", ha="center", fontsize=6, color="crimson", zorder=7)
+
+
+def _encounter_label(k: int, e: Any) -> str:
+    if e.type == "crossing":
+        return f"{k}: crossing t={e.time}\n{e.give_way} gives way\n{e.stand_on} stands on"
+    return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}"
+
+
+def _title(scenario: Scenario, solution: Solution | None) -> str:
+    if solution is None:
+        return f"{scenario.name}: {len(scenario.vessels)} vessels"
+    added = sum(solution.steps_added().values())
+    return (
+        f"{scenario.name}: {solution.status}, {len(solution.encounters)} encounter(s), "
+        f"+{added} step(s)\n(phase 1 dashed, COMCORE solid)"
+    )
+
+
+def save_plan_figure(
+    path: str | Path, scenario: Scenario, solution: Solution | None = None, *, title: str | None = None, dpi: int = 130
+) -> None:
+    """Draw and write a PNG atomically (headless: no pyplot, no display needed)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    side = 5.0 + (1.6 if solution is not None and len(scenario.vessels) <= 12 else 0.0)
+    fig = Figure(figsize=(side, 5.4))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    draw_plan(ax, scenario, solution, title=title)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    write_bytes_atomic(path, buf.getvalue())

@@ -1,0 +1,123 @@
+"""The paper's worked examples (SPEC §2), exactly, and the literal method's limits."""
+
+from comcore.model import AtGoal, Grid, Heading, Scenario, Vessel
+from comcore.planning.solver import solve
+from comcore.planning.validate import validate_plan
+
+
+def test_worked_head_on(paper):
+    sol = solve(paper("paper-head-on"))
+    assert sol.status == "solved"
+    assert sol.paths["red"] == ((0, 3), (1, 3), (2, 3), (2, 2), (3, 2), (4, 2), (4, 3), (5, 3), (6, 3))
+    assert sol.paths["blue"] == ((6, 3), (5, 3), (4, 3), (4, 4), (3, 4), (2, 4), (2, 3), (1, 3), (0, 3))
+    assert sol.initial_paths["red"] == tuple((x, 3) for x in range(7))
+    (e,) = sol.encounters
+    assert (e.time, e.cell, e.type, e.give_way, e.stand_on, e.rules) == (3, (3, 3), "head-on", None, None, ("14",))
+    assert sol.iterations == 1
+
+
+def test_worked_crossing(paper):
+    sol = solve(paper("paper-crossing"))
+    assert sol.status == "solved"
+    assert sol.paths["red"] == ((0, 3), (1, 3), (2, 3), (2, 2), (3, 2), (3, 3), (4, 3), (5, 3), (6, 3))
+    assert sol.paths["blue"] == tuple((3, y) for y in range(7))
+    (e,) = sol.encounters
+    assert (e.type, e.give_way, e.stand_on) == ("crossing", "red", "blue")
+
+
+def test_one_step_variants(paper):
+    h = solve(paper("paper-head-on-one-step"))
+    assert h.solved and h.encounters[0].time == 1
+    c = solve(paper("paper-crossing-one-step"))
+    assert c.solved and (c.encounters[0].give_way, c.encounters[0].stand_on) == ("blue", "red")
+    assert c.paths["red"] == c.initial_paths["red"]  # the stand-on keeps her course
+
+
+def test_ten_vessels(paper):
+    sc = paper("paper-ten-vessels")
+    sol = solve(sc)
+    assert sol.solved and len(sol.encounters) >= 5
+    assert {e.type for e in sol.encounters} == {"head-on", "crossing"}
+    assert validate_plan(sc, sol.paths) == []
+
+
+def test_solution_list_keeps_every_node(paper):
+    sol = solve(paper("paper-ten-vessels"))
+    assert len(sol.nodes) == sol.iterations + 1
+    assert sol.nodes[-1].conflict is None
+    assert sol.node_paths(0) == sol.initial_paths
+    assert sol.node_paths(len(sol.nodes) - 1) == sol.paths
+    for node in sol.nodes[:-1]:
+        assert node.conflict is not None and node.encounter is not None and node.splices
+
+
+def test_swap_is_never_solved():
+    # Reciprocal courses one cell apart: they would swap cells between steps 0 and 1.
+    sc = Scenario("swap", Grid(5, 3), (Vessel("a", (1, 1), (4, 1), Heading.E), Vessel("b", (2, 1), (0, 1), Heading.W)))
+    sol = solve(sc)
+    assert sol.status == "unresolved"
+    (u,) = sol.unresolved
+    assert u.conflict.kind.value == "swap" and "swap" in u.reason
+
+
+def test_head_on_along_the_border_has_no_sea_room():
+    sc = Scenario(
+        "border", Grid(7, 3), (Vessel("a", (0, 0), (6, 0), Heading.E), Vessel("b", (6, 0), (0, 0), Heading.W))
+    )
+    sol = solve(sc)
+    assert sol.status == "unresolved"
+    assert "no sea room" in sol.unresolved[0].reason and sol.unresolved[0].type == "head-on"
+
+
+def test_conflict_at_a_goal_has_no_window():
+    sc = Scenario("goal", Grid(7, 7), (Vessel("a", (0, 3), (3, 3), Heading.E), Vessel("b", (3, 0), (3, 6), Heading.N)))
+    sol = solve(sc)
+    assert sol.status == "unresolved" and "no collision window" in sol.unresolved[0].reason
+
+
+def test_stay_vessel_blocking_a_path_is_unresolved_not_solved():
+    sc = Scenario(
+        "stay",
+        Grid(7, 7),
+        (Vessel("a", (2, 3), (3, 3), Heading.E), Vessel("b", (3, 0), (3, 6), Heading.N)),
+        at_goal=AtGoal.STAY,
+    )
+    sol = solve(sc)
+    assert sol.status == "unresolved"
+
+
+def test_iteration_bound_is_honoured(paper):
+    sol = solve(paper("paper-ten-vessels"), max_iterations=2)
+    assert sol.status == "unresolved" and sol.iterations == 2
+    assert "iteration bound" in sol.unresolved[0].reason
+
+
+def test_to_dict_is_the_contract(paper):
+    d = solve(paper("paper-head-on")).to_dict()
+    assert list(d) == [
+        "format",
+        "scenario",
+        "status",
+        "paths",
+        "initial_paths",
+        "encounters",
+        "unresolved",
+        "iterations",
+        "timing",
+    ]
+    assert d["format"] == "comcore.solution/1" and d["scenario"] == "paper-head-on"
+    assert d["paths"]["red"] == [[0, 3], [1, 3], [2, 3], [2, 2], [3, 2], [4, 2], [4, 3], [5, 3], [6, 3]]
+    assert d["encounters"] == [
+        {
+            "time": 3,
+            "cell": [3, 3],
+            "vessels": ["blue", "red"],
+            "type": "head-on",
+            "give_way": None,
+            "stand_on": None,
+            "rules": ["14"],
+            "manoeuvre": "both alter to starboard",
+        }
+    ]
+    assert d["unresolved"] == [] and d["iterations"] == 1
+    assert set(d["timing"]) == {"phase1_s", "phase2_s"}

@@ -1,0 +1,126 @@
+"""The command end to end: exit codes, files written (or not), one-line errors."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from comcore.cli import main
+from comcore.demo import scenario_path
+
+HEAD_ON = str(scenario_path("paper-head-on"))
+CROSSING = str(scenario_path("paper-crossing"))
+
+
+def test_solve_writes_the_solution_file(tmp_path, capsys):
+    out = tmp_path / "sol.json"
+    assert main(["solve", HEAD_ON, "-o", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["format"] == "comcore.solution/1" and doc["status"] == "solved"
+    text = capsys.readouterr().out
+    assert "head-on" in text and "Rule 14" in text and "+4 step(s)" in text
+
+
+def test_solve_several_into_a_folder(tmp_path):
+    assert main(["solve", HEAD_ON, CROSSING, "-o", str(tmp_path / "out")]) == 0
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["paper-crossing.json", "paper-head-on.json"]
+
+
+def test_solve_json_prints_the_document(capsys):
+    assert main(["solve", CROSSING, "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["encounters"][0]["give_way"] == "red" and doc["encounters"][0]["stand_on"] == "blue"
+
+
+def test_unresolved_exits_1_and_still_writes(tmp_path, capsys):
+    sc = tmp_path / "swap.yaml"
+    sc.write_text(
+        "grid: {width: 5, height: 3}\nvessels:\n"
+        "  - {id: a, start: [1, 1], goal: [4, 1], heading: E}\n"
+        "  - {id: b, start: [2, 1], goal: [0, 1], heading: W}\n"
+    )
+    out = tmp_path / "swap.json"
+    assert main(["solve", str(sc), "-o", str(out)]) == 1
+    assert json.loads(out.read_text())["status"] == "unresolved"
+    assert "swap" in capsys.readouterr().err
+
+
+def test_unreachable_goal_exits_1_naming_the_vessel(tmp_path, capsys):
+    sc = tmp_path / "island.yaml"
+    sc.write_text(
+        "grid: {width: 3, height: 3, obstacles: [[0, 1], [1, 0], [1, 1]]}\n"
+        "vessels: [{id: castaway, start: [0, 0], goal: [2, 2]}]\n"
+    )
+    assert main(["solve", str(sc), "-o", str(tmp_path / "x.json")]) == 1
+    assert "castaway" in capsys.readouterr().err
+    assert not (tmp_path / "x.json").exists()
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "",
+        "grid: {width: 3, height: 3}\nvessels: [{id: a, start: [0, 0], goal: [2, 2], colour: red}]\n",
+        "grid: {width: -3, height: 3}\nvessels: [{id: a, start: [0, 0], goal: [2, 2]}]\n",
+        "grid: {width: 3, height: 3}\nvessels: [{id: a, start: [0, 0], goal: [9, 2]}]\n",
+    ],
+)
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, text):
+    sc = tmp_path / "bad.yaml"
+    sc.write_text(text)
+    out = tmp_path / "out"
+    assert main(["solve", HEAD_ON, str(sc), "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "bad.yaml" in err[0] and "Traceback" not in err[0]
+    assert not out.exists()
+
+
+def test_missing_file_exits_2(tmp_path, capsys):
+    assert main(["solve", str(tmp_path / "nope.yaml")]) == 2
+    assert "no such file" in capsys.readouterr().err
+
+
+def test_check_accepts_a_good_plan_and_names_what_is_wrong(tmp_path, capsys):
+    out = tmp_path / "sol.json"
+    main(["solve", HEAD_ON, "-o", str(out)])
+    assert main(["check", HEAD_ON, str(out)]) == 0
+    doc = json.loads(out.read_text())
+    doc["paths"] = doc["initial_paths"]  # the phase-1 paths collide
+    out.write_text(json.dumps(doc))
+    capsys.readouterr()
+    assert main(["check", HEAD_ON, str(out)]) == 1
+    assert "both in cell [3, 3] at step 3" in capsys.readouterr().out
+
+
+def test_check_rejects_a_file_that_is_not_a_solution(tmp_path, capsys):
+    f = tmp_path / "x.json"
+    f.write_text('{"format": "something/else", "paths": {}}')
+    assert main(["check", HEAD_ON, str(f)]) == 2
+    assert "format" in capsys.readouterr().err
+
+
+def test_demo_draws_a_png_per_scenario(tmp_path):
+    assert main(["demo", "--out", str(tmp_path)]) == 0
+    pngs = sorted(p.name for p in tmp_path.glob("*.png"))
+    assert "paper-head-on.png" in pngs and "paper-ten-vessels.png" in pngs
+    assert all((tmp_path / p).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
+
+
+def test_plot_from_files(tmp_path):
+    sol = tmp_path / "s.json"
+    main(["solve", CROSSING, "-o", str(sol)])
+    fig = tmp_path / "fig.png"
+    assert main(["plot", CROSSING, str(sol), "-o", str(fig)]) == 0
+    assert fig.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_console_script_runs_without_traceback(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("grid: {width: 3}\n")
+    r = subprocess.run(
+        [sys.executable, "-m", "comcore.cli", "solve", str(bad)], capture_output=True, text=True, env={**os.environ}
+    )
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"comcore: error: {bad}: grid.height: missing"
