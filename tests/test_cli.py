@@ -42,7 +42,7 @@ def test_unresolved_exits_1_and_still_writes(tmp_path, capsys):
         "  - {id: b, start: [2, 1], goal: [0, 1], heading: W}\n"
     )
     out = tmp_path / "swap.json"
-    assert main(["solve", str(sc), "-o", str(out)]) == 1
+    assert main(["solve", str(sc), "--method", "paper", "-o", str(out)]) == 1
     assert json.loads(out.read_text())["status"] == "unresolved"
     assert "swap" in capsys.readouterr().err
 

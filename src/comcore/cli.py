@@ -14,11 +14,17 @@ from pathlib import Path
 from comcore import __version__
 from comcore.errors import ComcoreError, InputError, NoPathError
 from comcore.io.scenario_file import load_scenario
-from comcore.io.solution_file import read_solution, read_solution_paths, solution_json, write_solution
+from comcore.io.solution_file import (
+    read_solution,
+    read_solution_paths,
+    reported_speed_changes,
+    solution_json,
+    write_solution,
+)
 from comcore.model.scenario import Scenario
-from comcore.planning.solver import solve
+from comcore.planning.solver import METHODS, solve
 from comcore.planning.validate import validate_plan
-from comcore.report import summary_lines
+from comcore.report import explain_encounter, summary_lines
 
 __all__ = ["main"]
 
@@ -34,11 +40,19 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("scenarios", nargs="+", metavar="SCENARIO")
     s.add_argument("-o", "--out", metavar="OUT", help="a file for one scenario, a folder for several")
     s.add_argument("--json", action="store_true", help="print the solution JSON instead of a summary")
-    s.add_argument("--max-iterations", type=int, metavar="N", help="bound on solution-list nodes")
+    s.add_argument("--max-iterations", type=int, metavar="N", help="bound on the paper's manoeuvres (nodes)")
+    s.add_argument(
+        "--method",
+        choices=METHODS,
+        default="comcore",
+        help="comcore (default): resolve everything the paper cannot; paper: the literal method",
+    )
+    s.add_argument("--explain", action="store_true", help="print every encounter in words")
 
     c = sub.add_parser("check", help="validate a solution file against its scenario")
     c.add_argument("scenario", metavar="SCENARIO")
     c.add_argument("solution", metavar="SOLUTION")
+    c.add_argument("--colregs", action="store_true", help="also judge every close-quarters encounter (Rules 14-17)")
 
     d = sub.add_parser("demo", help="solve and draw the paper's scenarios")
     d.add_argument("--out", default="comcore-demo", metavar="DIR", help="folder for figures (default ./comcore-demo)")
@@ -54,6 +68,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         return int(_COMMANDS[args.command](args))
+    except BrokenPipeError:  # output piped into `head`: not an error of ours
+        sys.stderr.close()
+        return EXIT_OK
     except InputError as exc:
         print(f"comcore: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -70,7 +87,7 @@ def _solve(args: argparse.Namespace) -> int:
     code = EXIT_OK
     for scenario in scenarios:
         try:
-            solution = solve(scenario, max_iterations=args.max_iterations)
+            solution = solve(scenario, method=args.method, max_iterations=args.max_iterations)
         except NoPathError as exc:
             print(f"comcore: {scenario.name}: unsolvable: {exc}", file=sys.stderr)
             code = EXIT_UNSOLVED
@@ -79,6 +96,14 @@ def _solve(args: argparse.Namespace) -> int:
             write_solution(solution, targets[scenario.name])
         if args.json:
             sys.stdout.write(solution_json(solution))
+        elif args.explain:
+            print("\n".join(summary_lines(scenario, solution)[:1]))
+            for e in solution.encounters:
+                print("  " + explain_encounter(e))
+            for d in solution.departures:
+                print(f"  departure under Rule 2(b): {d.reason}")
+            for u in solution.unresolved:
+                print(f"  UNRESOLVED: {u.conflict.describe()}: {u.reason}")
         else:
             print("\n".join(summary_lines(scenario, solution)))
         if not solution.solved:
@@ -106,15 +131,39 @@ def _targets(out: str | None, scenarios: list[Scenario]) -> dict[str, Path]:
 
 def _check(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
-    _, paths = read_solution_paths(args.solution)
-    problems = validate_plan(scenario, paths)
-    if not problems:
+    doc, paths = read_solution_paths(args.solution)
+    problems = validate_plan(scenario, paths, reported_holds=reported_speed_changes(doc, args.solution))
+    code = EXIT_OK
+    if problems:
+        print(f"{args.solution}: INVALID plan for {scenario.name}: {len(problems)} problem(s)")
+        for p in problems:
+            print(f"  {p.message}")
+        code = EXIT_UNSOLVED
+    else:
         print(f"{args.solution}: valid plan for {scenario.name} ({len(paths)} vessels)")
-        return EXIT_OK
-    print(f"{args.solution}: INVALID plan for {scenario.name}: {len(problems)} problem(s)")
-    for p in problems:
-        print(f"  {p.message}")
-    return EXIT_UNSOLVED
+    if args.colregs and not any(p.kind in ("missing", "unknown") for p in problems):
+        code = max(code, _check_colregs(scenario, paths, doc))
+    return code
+
+
+def _check_colregs(scenario: Scenario, paths: dict, doc: dict) -> int:  # type: ignore[type-arg]
+    from comcore.planning.close_quarters import judge_plan
+
+    reported = {tuple(sorted(d.get("vessels", []))) for d in doc.get("departures") or [] if isinstance(d, dict)}
+    judged = [e for e in judge_plan(scenario, paths) if e.judged]
+    bad = [e for e in judged if not e.compliant]
+    unreported = [e for e in bad if (e.a, e.b) not in reported]
+    print(
+        f"close quarters: {len(judged)} encounter(s) judged, {len(judged) - len(bad)} compliant, "
+        f"{len(bad) - len(unreported)} departure(s) reported under Rule 2(b), {len(unreported)} breach(es)"
+    )
+    for e in judged:
+        roles = f" ({e.give_way} gives way, {e.stand_on} stands on)" if e.type == "crossing" else ""
+        verdict = "compliant" if e.compliant else "; ".join(e.describe_breach(*b) for b in e.breaches[:2])
+        if not e.compliant and (e.a, e.b) in reported:
+            verdict += " [reported departure]"
+        print(f"  steps {e.start}-{e.end} {e.type} {e.a} & {e.b}{roles}: {verdict}")
+    return EXIT_UNSOLVED if unreported else EXIT_OK
 
 
 def _demo(args: argparse.Namespace) -> int:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Encounter, Solution
 
-__all__ = ["summary_lines", "encounter_line"]
+__all__ = ["summary_lines", "encounter_line", "explain_encounter"]
 
 
 def encounter_line(e: Encounter) -> str:
@@ -32,3 +32,75 @@ def summary_lines(scenario: Scenario, solution: Solution) -> list[str]:
     for u in solution.unresolved:
         lines.append(f"  UNRESOLVED: {u.conflict.describe()}: {u.reason}")
     return lines
+
+
+def _steps(n: int) -> str:
+    return f"{n:+d} step{'s' if abs(n) != 1 else ''}"
+
+
+def _holds(e: Encounter, vid: str) -> str:
+    ts = dict(e.holds).get(vid, ())
+    return f"holds at step{'s' if len(ts) > 1 else ''} {', '.join(map(str, ts))}" if ts else ""
+
+
+_ACTION_WORDS = {
+    "starboard": "alters to starboard",
+    "port": "alters to port",
+    "slow-down": "slows down",
+    "speed-up": "holds less",
+    "other": "changes her route",
+    "none": "keeps her route",
+}
+
+
+def _action(e: Encounter, vid: str) -> str:
+    words = _ACTION_WORDS.get(dict(e.actions).get(vid, "other"), "changes her route")
+    holds = _holds(e, vid)
+    if holds and not words.startswith("slows"):
+        words += f" and {holds.replace('holds', 'slows down, holding')}"
+    elif holds:
+        words += f" ({holds}; Rules 8(e), 16)"
+    return words
+
+
+def explain_encounter(e: Encounter) -> str:
+    """The encounter in words, as ``comcore solve --explain`` prints it."""
+    added = dict(e.steps_added)
+    acting = sorted(added)
+    other = {e.vessels[0]: e.vessels[1], e.vessels[1]: e.vessels[0]}
+    at = f"t={e.time} {list(e.cell)}"
+    if e.manoeuvre == "both alter to starboard":
+        parts = ", ".join(f"{v} {_steps(added[v])}" for v in acting)
+        both = " and ".join(e.vessels)
+        return f"{at}: {both}, head-on under Rule 14, both alter to starboard and pass port to port: {parts}"
+    if e.manoeuvre == "replan" and len(acting) != 1:
+        parts = ", ".join(f"{v} {_steps(n)}" for v, n in sorted(added.items()))
+        return (
+            f"{at}: {e.type} of {' and '.join(e.vessels)} left unresolved by local manoeuvres; the fleet is "
+            f"replanned by prioritised space-time search, keeping the close-quarters rules: {parts or 'no change'}"
+        )
+    lines = []
+    for v in acting or [e.give_way or e.vessels[0]]:
+        n = _steps(added.get(v, 0))
+        how = _action(e, v)
+        if e.manoeuvre == "rule-2b-departure":
+            lines.append(
+                f"{v} {how}, departing from the steering rules under Rule 2(b) (no plan keeps them "
+                f"here; the safe one is taken): {n}"
+            )
+        elif e.type == "crossing" and v == e.give_way:
+            lines.append(f"{v}, give-way under Rule 15, {how} and passes astern of {e.stand_on}: {n}")
+        elif e.type == "crossing":
+            lines.append(
+                f"{v}, stand-on, {how} under Rule 17(b), as the give-way {e.give_way} alone cannot keep clear: {n}"
+            )
+        elif e.type == "head-on":
+            lines.append(f"{v}, head-on under Rule 14, {how} and passes {other[v]} port to port: {n}")
+        elif e.type == "overtaking":
+            lines.append(f"{v}, overtaking under Rule 13, {how} and keeps out of the way of {other[v]}: {n}")
+        else:
+            lines.append(f"{v} {how} and keeps clear of {other[v]}, which is not under way (Rule 8): {n}")
+    if e.type == "crossing" and e.stand_on not in added:
+        lines.append(f"{e.stand_on}, stand-on under Rule 17, keeps her course and speed")
+    what = "" if e.conflict == "vertex" else f" ({e.conflict})"
+    return f"{at}{what}: " + "; ".join(lines)

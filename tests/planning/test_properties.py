@@ -5,6 +5,7 @@ from hypothesis import strategies as st
 
 from comcore.errors import NoPathError
 from comcore.io.scenario_file import scenario_from_mapping
+from comcore.model.conflict import ConflictKind
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.solver import solve
 from comcore.planning.validate import validate_plan
@@ -50,13 +51,16 @@ def test_every_solved_answer_validates_and_every_unresolved_names_a_conflict(doc
     if sol is None:
         return
     if sol.solved:
-        assert validate_plan(sc, sol.paths) == []
+        assert validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()) == []
         assert not sol.unresolved
     else:
         assert sol.unresolved
         u = sol.unresolved[0]
-        if not u.reason.startswith("cycle"):
-            assert u.conflict in set(iter_conflicts(sol.paths, sc.at_goal))
+        remaining = set(iter_conflicts(sol.paths, sc.at_goal))
+        if u.conflict.kind is ConflictKind.CLOSE_QUARTERS:
+            assert not remaining  # an unsafe conflict, if any, is named before a breach
+        elif not u.reason.startswith("cycle"):
+            assert u.conflict in remaining
     # Splices never move a start or a goal.
     for v in sc.vessels:
         assert sol.paths[v.id][0] == v.start and sol.paths[v.id][-1] == v.goal

@@ -1,12 +1,17 @@
-"""The paper's worked examples (SPEC §2), exactly, and the literal method's limits."""
+"""The paper's worked examples (SPEC §2), exactly — by both methods — and the literal method's limits."""
+
+import pytest
 
 from comcore.model import AtGoal, Grid, Heading, Scenario, Vessel
 from comcore.planning.solver import solve
 from comcore.planning.validate import validate_plan
 
+BOTH = pytest.mark.parametrize("method", ["paper", "comcore"])
 
-def test_worked_head_on(paper):
-    sol = solve(paper("paper-head-on"))
+
+@BOTH
+def test_worked_head_on(paper, method):
+    sol = solve(paper("paper-head-on"), method=method)
     assert sol.status == "solved"
     assert sol.paths["red"] == ((0, 3), (1, 3), (2, 3), (2, 2), (3, 2), (4, 2), (4, 3), (5, 3), (6, 3))
     assert sol.paths["blue"] == ((6, 3), (5, 3), (4, 3), (4, 4), (3, 4), (2, 4), (2, 3), (1, 3), (0, 3))
@@ -16,8 +21,9 @@ def test_worked_head_on(paper):
     assert sol.iterations == 1
 
 
-def test_worked_crossing(paper):
-    sol = solve(paper("paper-crossing"))
+@BOTH
+def test_worked_crossing(paper, method):
+    sol = solve(paper("paper-crossing"), method=method)
     assert sol.status == "solved"
     assert sol.paths["red"] == ((0, 3), (1, 3), (2, 3), (2, 2), (3, 2), (3, 3), (4, 3), (5, 3), (6, 3))
     assert sol.paths["blue"] == tuple((3, y) for y in range(7))
@@ -25,24 +31,29 @@ def test_worked_crossing(paper):
     assert (e.type, e.give_way, e.stand_on) == ("crossing", "red", "blue")
 
 
-def test_one_step_variants(paper):
-    h = solve(paper("paper-head-on-one-step"))
+@BOTH
+def test_one_step_variants(paper, method):
+    h = solve(paper("paper-head-on-one-step"), method=method)
     assert h.solved and h.encounters[0].time == 1
-    c = solve(paper("paper-crossing-one-step"))
+    c = solve(paper("paper-crossing-one-step"), method=method)
     assert c.solved and (c.encounters[0].give_way, c.encounters[0].stand_on) == ("blue", "red")
     assert c.paths["red"] == c.initial_paths["red"]  # the stand-on keeps her course
 
 
-def test_ten_vessels(paper):
+@BOTH
+def test_ten_vessels(paper, method):
     sc = paper("paper-ten-vessels")
-    sol = solve(sc)
+    sol = solve(sc, method=method)
     assert sol.solved and len(sol.encounters) >= 5
     assert {e.type for e in sol.encounters} == {"head-on", "crossing"}
-    assert validate_plan(sc, sol.paths) == []
+    assert validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()) == []
+    if method == "paper":
+        assert sol.speed_changes() == {}  # the paper's manoeuvres never hold
 
 
-def test_solution_list_keeps_every_node(paper):
-    sol = solve(paper("paper-ten-vessels"))
+@BOTH
+def test_solution_list_keeps_every_node(paper, method):
+    sol = solve(paper("paper-ten-vessels"), method=method)
     assert len(sol.nodes) == sol.iterations + 1
     assert sol.nodes[-1].conflict is None
     assert sol.node_paths(0) == sol.initial_paths
@@ -51,50 +62,51 @@ def test_solution_list_keeps_every_node(paper):
         assert node.conflict is not None and node.encounter is not None and node.splices
 
 
-def test_swap_is_never_solved():
+def test_paper_swap_is_never_solved():
     # Reciprocal courses one cell apart: they would swap cells between steps 0 and 1.
     sc = Scenario("swap", Grid(5, 3), (Vessel("a", (1, 1), (4, 1), Heading.E), Vessel("b", (2, 1), (0, 1), Heading.W)))
-    sol = solve(sc)
+    sol = solve(sc, method="paper")
     assert sol.status == "unresolved"
     (u,) = sol.unresolved
     assert u.conflict.kind.value == "swap" and "swap" in u.reason
 
 
-def test_head_on_along_the_border_has_no_sea_room():
+def test_paper_head_on_along_the_border_has_no_sea_room():
     sc = Scenario(
         "border", Grid(7, 3), (Vessel("a", (0, 0), (6, 0), Heading.E), Vessel("b", (6, 0), (0, 0), Heading.W))
     )
-    sol = solve(sc)
+    sol = solve(sc, method="paper")
     assert sol.status == "unresolved"
     assert "no sea room" in sol.unresolved[0].reason and sol.unresolved[0].type == "head-on"
 
 
-def test_conflict_at_a_goal_has_no_window():
+def test_paper_conflict_at_a_goal_has_no_window():
     sc = Scenario("goal", Grid(7, 7), (Vessel("a", (0, 3), (3, 3), Heading.E), Vessel("b", (3, 0), (3, 6), Heading.N)))
-    sol = solve(sc)
+    sol = solve(sc, method="paper")
     assert sol.status == "unresolved" and "no collision window" in sol.unresolved[0].reason
 
 
-def test_stay_vessel_blocking_a_path_is_unresolved_not_solved():
+def test_paper_stay_vessel_blocking_a_path_is_unresolved_not_solved():
     sc = Scenario(
         "stay",
         Grid(7, 7),
         (Vessel("a", (2, 3), (3, 3), Heading.E), Vessel("b", (3, 0), (3, 6), Heading.N)),
         at_goal=AtGoal.STAY,
     )
-    sol = solve(sc)
+    sol = solve(sc, method="paper")
     assert sol.status == "unresolved"
 
 
 def test_iteration_bound_is_honoured(paper):
-    sol = solve(paper("paper-ten-vessels"), max_iterations=2)
+    sol = solve(paper("paper-ten-vessels"), method="paper", max_iterations=2)
     assert sol.status == "unresolved" and sol.iterations == 2
     assert "iteration bound" in sol.unresolved[0].reason
 
 
 def test_to_dict_is_the_contract(paper):
     d = solve(paper("paper-head-on")).to_dict()
-    assert list(d) == [
+    assert d["method"] == "comcore" and d["speed_changes"] == {} and d["departures"] == []
+    assert list(d)[:9] == [
         "format",
         "scenario",
         "status",
@@ -117,6 +129,10 @@ def test_to_dict_is_the_contract(paper):
             "stand_on": None,
             "rules": ["14"],
             "manoeuvre": "both alter to starboard",
+            "conflict": "vertex",
+            "steps_added": {"blue": 2, "red": 2},
+            "holds": {},
+            "actions": {"blue": "starboard", "red": "starboard"},
         }
     ]
     assert d["unresolved"] == [] and d["iterations"] == 1

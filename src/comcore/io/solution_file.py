@@ -16,7 +16,7 @@ from comcore.io.documents import read_document
 from comcore.model.conflict import Path as VesselPath
 from comcore.model.solution import FORMAT, Encounter, Solution
 
-__all__ = ["write_solution", "solution_json", "read_solution", "read_solution_paths"]
+__all__ = ["write_solution", "solution_json", "read_solution", "read_solution_paths", "reported_speed_changes"]
 
 
 def solution_json(solution: Solution) -> str:
@@ -55,6 +55,16 @@ def _paths(doc: dict[str, Any], src: str, key: str) -> dict[str, VesselPath]:
             out.append((c[0], c[1]))
         paths[str(vid)] = tuple(out)
     return paths
+
+
+def reported_speed_changes(doc: dict[str, Any], src: str | Path) -> dict[str, list[int]]:
+    """The ``speed_changes`` a solution file reports (vessel -> steps it holds a cell)."""
+    raw = doc.get("speed_changes") or {}
+    if not isinstance(raw, dict) or not all(
+        isinstance(ts, list) and all(isinstance(t, int) and not isinstance(t, bool) for t in ts) for ts in raw.values()
+    ):
+        raise SolutionFileError(str(src), "speed_changes", "must map vessel ids to lists of steps")
+    return {str(v): ts for v, ts in raw.items()}
 
 
 def read_solution(path: str | Path) -> Solution:

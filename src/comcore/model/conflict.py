@@ -18,6 +18,7 @@ class ConflictKind(StrEnum):
 
     VERTEX = "vertex"  # both in one cell at one step
     SWAP = "swap"  # they exchange adjacent cells between two steps (hulls pass through)
+    CLOSE_QUARTERS = "close-quarters"  # no contact, but the close-quarters rules are broken
 
 
 @dataclass(frozen=True, order=True)
@@ -37,6 +38,7 @@ class Conflict:
     cell: Cell
     vessels: tuple[str, str]
     other_cell: Cell | None = None
+    note: str = ""
 
     @classmethod
     def vertex(cls, time: int, cell: Cell, a: str, b: str) -> Conflict:
@@ -51,8 +53,16 @@ class Conflict:
             a, a_cell, b, b_cell = b, b_cell, a, a_cell
         return cls((2 * time + 1, a_cell, a, b), ConflictKind.SWAP, time, a_cell, (a, b), b_cell)
 
+    @classmethod
+    def close_quarters(cls, time: int, cell: Cell, a: str, b: str, note: str) -> Conflict:
+        """A close-quarters breach of ``a`` and ``b`` at ``time``, described by ``note``."""
+        i, j = sorted((a, b))
+        return cls((2 * time, cell, i, j), ConflictKind.CLOSE_QUARTERS, time, cell, (i, j), None, note)
+
     def describe(self) -> str:
         """One line in words."""
+        if self.note:
+            return self.note
         i, j = self.vessels
         if self.kind is ConflictKind.SWAP:
             return (

@@ -8,7 +8,7 @@ from typing import Any
 from comcore.model.conflict import Conflict, ConflictKind, Path
 from comcore.model.geometry import Cell
 
-__all__ = ["Encounter", "Node", "Solution", "Splice", "Status", "Unresolved", "FORMAT"]
+__all__ = ["first_action", "Departure", "Encounter", "Node", "Solution", "Splice", "Status", "Unresolved", "FORMAT"]
 
 FORMAT = "comcore.solution/1"
 
@@ -36,6 +36,10 @@ class Encounter:
     stand_on: str | None
     rules: tuple[str, ...]
     manoeuvre: str
+    conflict: str = "vertex"  # vertex | swap | close-quarters: what was found
+    steps_added: tuple[tuple[str, int], ...] = ()  # per vessel whose path changed
+    holds: tuple[tuple[str, tuple[int, ...]], ...] = ()  # steps each vessel holds (slows down)
+    actions: tuple[tuple[str, str], ...] = ()  # per changed vessel, her first deviation: starboard | port | slow-down
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -47,6 +51,34 @@ class Encounter:
             "stand_on": self.stand_on,
             "rules": list(self.rules),
             "manoeuvre": self.manoeuvre,
+            "conflict": self.conflict,
+            "steps_added": dict(self.steps_added),
+            "holds": {v: list(ts) for v, ts in self.holds},
+            "actions": dict(self.actions),
+        }
+
+
+@dataclass(frozen=True)
+class Departure:
+    """A close-quarters episode where the plan departs from Rules 14-17 under Rule 2(b)."""
+
+    time: int
+    vessels: tuple[str, str]
+    type: str
+    give_way: str | None
+    stand_on: str | None
+    rule: str
+    reason: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "time": self.time,
+            "vessels": list(self.vessels),
+            "type": self.type,
+            "give_way": self.give_way,
+            "stand_on": self.stand_on,
+            "rules": ["2(b)", self.rule],
+            "reason": self.reason,
         }
 
 
@@ -97,6 +129,22 @@ class Splice:
         return path[: self.start] + self.inserted + path[end:]
 
 
+def first_action(old: Path, new: Path) -> str | None:
+    """How ``new`` first departs from ``old``: ``starboard``, ``port`` or ``slow-down`` (``None``: same path)."""
+    from comcore.model.geometry import Heading
+
+    for k in range(1, min(len(old), len(new))):
+        if old[k] == new[k]:
+            continue
+        if new[k] == new[k - 1]:
+            return "slow-down"
+        if old[k] == old[k - 1]:
+            return "speed-up"
+        was, now = Heading.between(old[k - 1], old[k]), Heading.between(new[k - 1], new[k])
+        return "starboard" if now is was.starboard else "port" if now is was.port else "other"
+    return None if old == new else "other"
+
+
 @dataclass(frozen=True)
 class Node:
     """One node of the solution list: the conflict its paths hold and how it was resolved.
@@ -124,6 +172,17 @@ class Solution:
     iterations: int = 0
     timing: dict[str, float] = field(default_factory=dict)
     nodes: tuple[Node, ...] = ()
+    departures: tuple[Departure, ...] = ()
+    method: str = "comcore"
+
+    def speed_changes(self) -> dict[str, tuple[int, ...]]:
+        """Per vessel that holds a cell, the steps ``t`` with ``path[t] == path[t-1]``."""
+        out = {}
+        for v, p in sorted(self.paths.items()):
+            ts = tuple(t for t in range(1, len(p)) if p[t] == p[t - 1])
+            if ts:
+                out[v] = ts
+        return out
 
     @property
     def solved(self) -> bool:
@@ -152,6 +211,9 @@ class Solution:
             "unresolved": [u.to_dict() for u in self.unresolved],
             "iterations": self.iterations,
             "timing": dict(self.timing),
+            "method": self.method,
+            "speed_changes": {v: list(ts) for v, ts in self.speed_changes().items()},
+            "departures": [d.to_dict() for d in self.departures],
         }
 
 

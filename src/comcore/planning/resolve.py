@@ -28,7 +28,7 @@ UNCLASSIFIED = "unclassified"
 HEAD_ON_RULES = ("14",)
 CROSSING_RULES = ("15", "16", "17")
 HEAD_ON_MANOEUVRE = "both alter to starboard"
-GIVE_WAY_MANOEUVRE = "give-way passes astern"
+GIVE_WAY_MANOEUVRE = "pass-astern"
 
 
 @dataclass(frozen=True)
@@ -84,7 +84,7 @@ def resolve(
         bad = motion_violations(vessels[s.vessel], s.apply(paths[s.vessel]))
         if bad:
             return _unresolved(conflict, situation, f"the splice breaks the motion rule: {bad[0].message}")
-    return Resolution(_encounter(conflict, situation), splices)
+    return Resolution(_encounter(conflict, situation, splices), splices)
 
 
 def _insertions(
@@ -97,11 +97,85 @@ def _insertions(
     return {s.give_way: give_way_insertion(centre, wg[0], ws[0], wg[2])}
 
 
-def _encounter(c: Conflict, s: Situation) -> Encounter:
+def _added(splices: tuple[Splice, ...]) -> tuple[tuple[str, int], ...]:
+    return tuple(sorted((s.vessel, len(s.inserted) - len(s.removed)) for s in splices))
+
+
+def _actions(splices: tuple[Splice, ...]) -> tuple[tuple[str, str], ...]:
+    # Every ring walk of the paper turns to starboard first: anticlockwise on the ring is to starboard.
+    return tuple(sorted((s.vessel, "starboard") for s in splices))
+
+
+def _encounter(c: Conflict, s: Situation, splices: tuple[Splice, ...]) -> Encounter:
     if s.type == HEAD_ON:
-        return Encounter(c.time, c.cell, c.vessels, s.type, None, None, HEAD_ON_RULES, HEAD_ON_MANOEUVRE)
-    return Encounter(c.time, c.cell, c.vessels, s.type, s.give_way, s.stand_on, CROSSING_RULES, GIVE_WAY_MANOEUVRE)
+        return Encounter(
+            c.time,
+            c.cell,
+            c.vessels,
+            s.type,
+            None,
+            None,
+            HEAD_ON_RULES,
+            HEAD_ON_MANOEUVRE,
+            steps_added=_added(splices),
+            actions=_actions(splices),
+        )
+    return Encounter(
+        c.time,
+        c.cell,
+        c.vessels,
+        s.type,
+        s.give_way,
+        s.stand_on,
+        CROSSING_RULES,
+        GIVE_WAY_MANOEUVRE,
+        steps_added=_added(splices),
+        actions=_actions(splices),
+    )
 
 
 def _unresolved(c: Conflict, s: Situation, reason: str) -> Unresolved:
     return Unresolved(c, s.type, s.give_way, s.stand_on, reason)
+
+
+def resolve_swap(
+    grid: Grid,
+    vessels: Mapping[str, Vessel],
+    paths: Mapping[str, Path],
+    conflict: Conflict,
+    at_goal: AtGoal,
+) -> Resolution | None:
+    """A swap as the head-on situation it is (SPEC §3.1): both alter to starboard.
+
+    Each vessel treats the cell she was about to enter as the centre of her own
+    collision grid and walks its ring anticlockwise (to starboard) from her cell at
+    ``t`` to her cell at ``t + 2``, so they pass port to port. ``None`` when a
+    window, the water or the motion rule does not allow it.
+    """
+    t = conflict.time + 1
+    splices = []
+    for vid in conflict.vessels:
+        w = collision_window(paths[vid], t, at_goal)
+        if w is None:
+            return None
+        cells = head_on_insertion(w[1], w[0], w[2])
+        if not all(grid.is_water(c) for c in cells):
+            return None
+        s = Splice(vid, t - 1, paths[vid][t - 1 : t + 2], cells)
+        if motion_violations(vessels[vid], s.apply(paths[vid])):
+            return None
+        splices.append(s)
+    e = Encounter(
+        conflict.time,
+        conflict.cell,
+        conflict.vessels,
+        HEAD_ON,
+        None,
+        None,
+        HEAD_ON_RULES,
+        HEAD_ON_MANOEUVRE,
+        conflict="swap",
+        steps_added=_added(tuple(splices)),
+        actions=_actions(tuple(splices)),
+    )
+    return Resolution(e, tuple(splices))

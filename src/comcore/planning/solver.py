@@ -28,6 +28,7 @@ from comcore.model.scenario import Scenario
 from comcore.model.solution import Node, Solution, Status, Unresolved
 from comcore.planning.astar import PathFinder, plan_all
 from comcore.planning.conflicts import earliest_conflict
+from comcore.planning.repair import repair
 from comcore.planning.resolve import UNCLASSIFIED, Resolution, resolve
 from comcore.planning.validate import validate_plan
 
@@ -39,15 +40,45 @@ def default_max_iterations(n_vessels: int) -> int:
     return 100 + 20 * n_vessels
 
 
-def solve(scenario: Scenario, *, path_finder: PathFinder | None = None, max_iterations: int | None = None) -> Solution:
+METHODS = ("comcore", "paper")
+
+
+def solve(
+    scenario: Scenario,
+    *,
+    method: str = "comcore",
+    path_finder: PathFinder | None = None,
+    max_iterations: int | None = None,
+) -> Solution:
     """Plan the fleet of ``scenario``: phase 1, then the solution list.
 
-    Raises :class:`~comcore.errors.NoPathError` when a vessel's goal cannot be reached.
+    ``method="comcore"`` (the default) resolves what the paper cannot
+    (:mod:`~comcore.planning.repair`); ``method="paper"`` is the literal method and
+    answers ``unresolved`` where SPEC §3's gaps stop it. Raises
+    :class:`~comcore.errors.NoPathError` when a vessel's goal cannot be reached.
     """
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     t0 = time.perf_counter()
     initial = plan_all(scenario.grid, scenario.vessels, path_finder)
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
+    if method == "comcore":
+        out = repair(scenario, initial, bound)
+        t2 = time.perf_counter()
+        return _finish(
+            scenario,
+            initial,
+            out.paths,
+            out.encounters,
+            out.unresolved,
+            out.nodes,
+            t0,
+            t1,
+            t2,
+            departures=out.departures,
+            method=method,
+        )
     vessels = {v.id: v for v in scenario.vessels}
     paths = dict(initial)
     nodes: list[Node] = []
@@ -86,9 +117,13 @@ def solve(scenario: Scenario, *, path_finder: PathFinder | None = None, max_iter
             break
         seen.add(state)
     t2 = time.perf_counter()
+    return _finish(scenario, initial, paths, encounters, unresolved, nodes, t0, t1, t2, method=method)
+
+
+def _finish(scenario, initial, paths, encounters, unresolved, nodes, t0, t1, t2, *, departures=(), method):  # type: ignore[no-untyped-def]
     status = Status.UNRESOLVED if unresolved else Status.SOLVED
     if status == Status.SOLVED:
-        problems = validate_plan(scenario, paths)
+        problems = validate_plan(scenario, paths, holds_allowed=True)
         if problems:
             raise ComcoreError(f"internal error: a conflict-free plan failed validation: {problems[0].message}")
     return Solution(
@@ -101,6 +136,8 @@ def solve(scenario: Scenario, *, path_finder: PathFinder | None = None, max_iter
         iterations=len(encounters),
         timing={"phase1_s": round(t1 - t0, 6), "phase2_s": round(t2 - t1, 6)},
         nodes=tuple(nodes),
+        departures=tuple(departures),
+        method=method,
     )
 
 

@@ -17,7 +17,8 @@ water, and no two paths have a vertex or swap conflict under the scenario's
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from comcore.model.conflict import ConflictKind, Path
@@ -39,8 +40,20 @@ class Violation:
     message: str
 
 
-def validate_plan(scenario: Scenario, paths: Mapping[str, Path], *, holds_allowed: bool = False) -> list[Violation]:
-    """Everything wrong with ``paths`` as a plan for ``scenario``; empty when valid."""
+def validate_plan(
+    scenario: Scenario,
+    paths: Mapping[str, Path],
+    *,
+    holds_allowed: bool = False,
+    reported_holds: Mapping[str, Iterable[int]] | None = None,
+) -> list[Violation]:
+    """Everything wrong with ``paths`` as a plan for ``scenario``; empty when valid.
+
+    Holds are accepted everywhere with ``holds_allowed``, or exactly at the steps a
+    solution reports as speed changes (``reported_holds``: vessel -> steps ``t`` with
+    ``path[t] == path[t-1]``).
+    """
+    reported = {v: set(ts) for v, ts in (reported_holds or {}).items()}
     out: list[Violation] = []
     known = {v.id for v in scenario.vessels}
     for vid in sorted(set(paths) - known):
@@ -52,7 +65,9 @@ def validate_plan(scenario: Scenario, paths: Mapping[str, Path], *, holds_allowe
             continue
         out.extend(_endpoint_violations(vessel, path))
         out.extend(_cell_violations(scenario, vessel.id, path))
-        out.extend(motion_violations(vessel, path, holds_allowed=holds_allowed))
+        out.extend(
+            motion_violations(vessel, path, holds_allowed=holds_allowed, reported=reported.get(vessel.id, set()))
+        )
     if not any(v.kind in ("missing", "unknown") for v in out):
         for c in iter_conflicts(paths, scenario.at_goal):
             kind = "swap" if c.kind is ConflictKind.SWAP else "vertex"
@@ -94,7 +109,9 @@ def _cell_violations(scenario: Scenario, vid: str, path: Path) -> list[Violation
     return out
 
 
-def motion_violations(vessel: Vessel, path: Path, *, holds_allowed: bool = False) -> list[Violation]:
+def motion_violations(
+    vessel: Vessel, path: Path, *, holds_allowed: bool = False, reported: AbstractSet[int] = frozenset()
+) -> list[Violation]:
     """Breaches of the motion rule (SPEC §1): jumps, reversals and unreported holds."""
     out = []
     last: Heading | None = vessel.heading
@@ -102,7 +119,7 @@ def motion_violations(vessel: Vessel, path: Path, *, holds_allowed: bool = False
     for t in range(1, len(path)):
         a, b = path[t - 1], path[t]
         if a == b:
-            if not holds_allowed:
+            if not holds_allowed and t not in reported:
                 out.append(Violation("hold", (vid,), t, f"{vid}: holds {list(a)} at step {t} (not a move)"))
             continue
         try:

@@ -1,0 +1,285 @@
+"""COMCORE beyond the paper: a solution list that resolves every conflict or says why not.
+
+Each node takes the **earliest problem** (:mod:`~comcore.planning.problems`): a
+vertex or swap conflict, or a close-quarters breach. In order of preference:
+
+1. **The paper's manoeuvre** (both vessels untouched by step 2): the insertion
+   lists of SPEC §2, or for a swap both altering to starboard around their own
+   next cells. It is kept only if it stays on the water, keeps the motion rule and
+   moves the earliest problem later in time; otherwise it is not used.
+2. **Replanning one vessel** with the COLREGs-aware space-time planner against
+   every other vessel's current plan: the give-way vessel first (crossing,
+   overtaking, obstruction), either vessel in a head-on (the cheaper). It keeps the
+   plan up to a few steps before the encounter and may slow down (hold a cell), go
+   wider to starboard, or pass astern; if no plan keeps the rules, the safe plan
+   with fewest breaches is taken and its breaches are reported as Rule 2(b)
+   departures. The replanned vessel is then *certified*.
+3. **Prioritised planning** of the whole fleet with the same planner, restarting
+   with a failed vessel promoted to first, at most once per vessel.
+
+Termination: step 1 runs at most ``max_iterations`` times. A certified vessel's
+plan never changes again (until step 3), and two certified vessels never have a
+problem (the later one was planned around the earlier), so every problem involves
+an uncertified vessel and every successful step 2 certifies one: at most one per
+vessel. Step 3 runs at most once, with at most ``n`` restarts of ``n`` bounded
+searches. The whole loop is therefore bounded by ``max_iterations + n + 1`` nodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from comcore.model.conflict import Conflict, ConflictKind, Path
+from comcore.model.scenario import Scenario
+from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action
+from comcore.model.vessel import Vessel
+from comcore.planning.close_quarters import judge_plan, tracks_for
+from comcore.planning.conflicts import earliest_conflict
+from comcore.planning.problems import Problem, Situation, conflict_situation, earliest_problem, episode_situation
+from comcore.planning.resolve import Resolution, resolve, resolve_swap
+from comcore.planning.spacetime import SpaceTimePlanner
+
+__all__ = ["Outcome", "repair"]
+
+_LOOKBACK = (2, 4, 8)  # steps before the encounter from which a replan may start
+
+
+@dataclass
+class Outcome:
+    paths: dict[str, Path]
+    nodes: list[Node]
+    encounters: list[Encounter]
+    unresolved: list[Unresolved]
+    departures: list[Departure]
+
+
+def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int) -> Outcome:
+    """Run the extended solution list from the phase-1 paths."""
+    vessels = {v.id: v for v in scenario.vessels}
+    paths = dict(initial)
+    certified: set[str] = set()
+    nodes: list[Node] = []
+    encounters: list[Encounter] = []
+    splices_used = 0
+    prioritised_done = False
+    bound = max_iterations + len(vessels) + 2
+    while len(nodes) < bound:
+        problem = earliest_problem(scenario, paths, certified)
+        if problem is None:
+            break
+        local = None
+        if splices_used < max_iterations and not (set(problem.vessels) & certified):
+            local = _paper_manoeuvre(scenario, vessels, paths, problem, certified)
+        if local is not None:
+            splices_used += 1
+            _record(nodes, encounters, problem, local.encounter, local.splices, paths)
+            continue
+        replanned = _replan_one(scenario, vessels, paths, problem, certified)
+        if replanned is not None:
+            vid, new_path, encounter = replanned
+            certified.add(vid)
+            splice = Splice(vid, 0, paths[vid], new_path)
+            _record(nodes, encounters, problem, encounter, (splice,), paths)
+            continue
+        if prioritised_done:
+            return _give_up(
+                scenario, paths, nodes, encounters, problem, "no safe plan found after prioritised planning"
+            )
+        prioritised_done = True
+        whole = _prioritised(scenario, vessels, paths)
+        if whole is None:
+            return _give_up(
+                scenario, paths, nodes, encounters, problem, "no vessel order gives every vessel a safe plan"
+            )
+        situation = _situation(scenario, paths, problem)
+        splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
+        encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
+        _record(nodes, encounters, problem, encounter, splices, paths)
+        certified = set(vessels)
+    else:
+        problem = earliest_problem(scenario, paths, certified)
+        if problem is not None:
+            return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
+    nodes.append(Node(len(nodes)))
+    return Outcome(paths, nodes, encounters, [], _departures(scenario, paths))
+
+
+def _record(nodes, encounters, problem, encounter, splices, paths) -> None:  # type: ignore[no-untyped-def]
+    nodes.append(Node(len(nodes), problem.as_conflict(), encounter, tuple(splices)))
+    encounters.append(encounter)
+    for s in splices:
+        paths[s.vessel] = s.apply(paths[s.vessel])
+
+
+def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) -> Outcome:  # type: ignore[no-untyped-def]
+    """Stop, naming what is left: the earliest unsafe conflict if there is one, else the breach."""
+    unsafe = earliest_conflict(paths, scenario.at_goal)
+    if unsafe is not None:
+        s = conflict_situation(tracks_for(scenario, paths), unsafe)
+        conflict = unsafe
+    else:
+        s = _situation(scenario, paths, problem)
+        conflict = problem.conflict or Conflict.close_quarters(
+            problem.time, problem.cell, *problem.vessels, problem.describe()
+        )
+    u = Unresolved(conflict, s.type, s.give_way, s.stand_on, reason)
+    return Outcome(paths, nodes, encounters, [u], [])
+
+
+def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified) -> Resolution | None:  # type: ignore[no-untyped-def]
+    c = problem.conflict
+    if c is None:
+        return None
+    if c.kind is ConflictKind.SWAP:
+        outcome = resolve_swap(scenario.grid, vessels, paths, c, scenario.at_goal)
+    else:
+        r = resolve(scenario.grid, vessels, paths, c, scenario.at_goal)
+        outcome = r if isinstance(r, Resolution) else None
+    if outcome is None:
+        return None
+    trial = dict(paths)
+    for s in outcome.splices:
+        trial[s.vessel] = s.apply(trial[s.vessel])
+    after = earliest_problem(scenario, trial, certified)
+    if after is not None and after.key <= problem.key:
+        return None
+    return outcome
+
+
+def _situation(scenario: Scenario, paths: Mapping[str, Path], problem: Problem) -> Situation:
+    if problem.conflict is not None:
+        return conflict_situation(tracks_for(scenario, paths), problem.conflict)
+    assert problem.episode is not None
+    return episode_situation(problem.episode)
+
+
+def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> list[str]:
+    if situation.give_way is not None:
+        order = [situation.give_way, situation.stand_on or ""]
+        if situation.type == "obstruction":
+            order = [situation.give_way]
+    else:
+        order = list(problem.vessels)
+    return [v for v in order if v and v not in certified]
+
+
+def _replan_one(scenario, vessels, paths, problem: Problem, certified) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
+    situation = _situation(scenario, paths, problem)
+    entry = problem.time if problem.episode is None else problem.episode.start
+    best = None
+    for vid in _candidates(situation, problem, certified):
+        found = _replan(scenario, vessels[vid], paths, entry)
+        if found is None:
+            continue
+        new_path, breaches = found
+        cost = (breaches, len(new_path))
+        if best is None or cost < best[0]:
+            best = (cost, vid, new_path, breaches)
+        if situation.give_way is not None and breaches == 0:
+            break  # the give-way vessel managed alone: the stand-on keeps her course
+    if best is None:
+        return None
+    _, vid, new_path, breaches = best
+    manoeuvre = _manoeuvre_name(situation, vid, paths[vid], new_path, breaches)
+    encounter = _encounter(problem, situation, manoeuvre, paths, {vid: new_path}, departure=breaches > 0)
+    return vid, new_path, encounter
+
+
+def _replan(scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int) -> tuple[Path, int] | None:
+    others = {v: p for v, p in paths.items() if v != vessel.id}
+    headings = {v.id: v.heading for v in scenario.vessels}
+    planner = SpaceTimePlanner(scenario.grid, others, headings, scenario.at_goal)
+    own = paths[vessel.id]
+    starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
+    for t_from in starts:
+        found = planner.plan(vessel, own[: t_from + 1], strict=True)
+        if found is not None:
+            return found
+    return planner.plan(vessel, (vessel.start,), strict=False)
+
+
+def _prioritised(
+    scenario: Scenario, vessels: Mapping[str, Vessel], paths: Mapping[str, Path]
+) -> dict[str, Path] | None:
+    headings = {v.id: v.heading for v in scenario.vessels}
+    order = sorted(vessels)
+    tried: set[tuple[str, ...]] = set()
+    for _ in range(len(order) + 1):
+        tried.add(tuple(order))
+        planned: dict[str, Path] = {}
+        failed = None
+        for vid in order:
+            planner = SpaceTimePlanner(scenario.grid, planned, headings, scenario.at_goal)
+            found = planner.plan(vessels[vid], (vessels[vid].start,), strict=True)
+            found = found or planner.plan(vessels[vid], (vessels[vid].start,), strict=False)
+            if found is None:
+                failed = vid
+                break
+            planned[vid] = found[0]
+        if failed is None:
+            return planned
+        order = [failed] + [v for v in order if v != failed]
+        if tuple(order) in tried:
+            return None
+    return None
+
+
+def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breaches: int) -> str:
+    if breaches:
+        return "rule-2b-departure"
+    if _without_holds(new) == _without_holds(old):
+        return "slow-down"
+    if situation.type == "head-on":
+        return "starboard-detour"
+    if situation.type == "crossing" and vid == situation.give_way:
+        return "pass-astern"
+    if situation.type in ("obstruction", "overtaking"):
+        return "keep-clear"
+    return "replan"
+
+
+def _without_holds(path: Path) -> Path:
+    return tuple(c for k, c in enumerate(path) if k == 0 or c != path[k - 1])
+
+
+def _encounter(
+    problem: Problem, s: Situation, manoeuvre: str, old: Mapping[str, Path], new: Mapping[str, Path], *, departure: bool
+) -> Encounter:
+    rules = s.rules
+    changed = sorted(v for v in new if new[v] != old[v])
+    holds = tuple((v, ts) for v in changed if (ts := _holds(new[v])))
+    if holds and "8" not in rules:
+        rules = rules + ("8",)
+    if departure:
+        rules = ("2(b)",) + rules
+    added = tuple((v, len(new[v]) - len(old[v])) for v in changed)
+    return Encounter(
+        problem.time,
+        problem.cell,
+        problem.vessels,
+        s.type,
+        s.give_way,
+        s.stand_on,
+        rules,
+        manoeuvre,
+        conflict=problem.kind,
+        steps_added=added,
+        holds=holds,
+        actions=tuple((v, first_action(old[v], new[v]) or "none") for v in changed),
+    )
+
+
+def _holds(path: Path) -> tuple[int, ...]:
+    return tuple(t for t in range(1, len(path)) if path[t] == path[t - 1])
+
+
+def _departures(scenario: Scenario, paths: Mapping[str, Path]) -> list[Departure]:
+    out = []
+    for ep in judge_plan(scenario, paths):
+        if ep.judged and not ep.compliant:
+            t, rule, what = ep.breaches[0]
+            out.append(
+                Departure(t, (ep.a, ep.b), ep.type, ep.give_way, ep.stand_on, rule, ep.describe_breach(t, rule, what))
+            )
+    return out

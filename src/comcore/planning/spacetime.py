@@ -1,0 +1,197 @@
+"""A COLREGs-aware space-time A* for one vessel among others whose plans are fixed.
+
+This is the complete fallback of the solution list (and the engine of its
+prioritised restart). States are ``(cell, course, t, episodes)``: moves forward, to
+starboard or to port, or **holding** the cell for a step (slowing down: a speed
+change, reported). A move is refused when it would
+
+- leave the water, share a cell with another vessel, or swap cells with one;
+- in ``strict`` mode, break the close-quarters rules with any vessel under way
+  (:func:`~comcore.planning.close_quarters.step_violations`, the judge's own rule),
+  which is why ``episodes`` — the open close-quarters episodes and their entry
+  courses — is part of the state. In soft mode a breach costs :data:`PENALTY`
+  steps instead: the plan is safe, and the breaches are reported as departures.
+
+Under ``stay`` the goal is accepted only once no other vessel enters it again.
+
+Termination and completeness: once every other vessel has arrived or left (step
+``T_s``), the world no longer changes, so time is folded into ``min(t, T_s)`` and
+the state space is finite; a consistent heuristic (Manhattan) makes the first
+expansion of a state optimal. ``max_expansions`` bounds the work further.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from heapq import heappop, heappush
+
+from comcore.model.conflict import Path
+from comcore.model.geometry import DELTAS, Cell, Heading
+from comcore.model.grid import Grid
+from comcore.model.scenario import AtGoal
+from comcore.model.vessel import Vessel
+from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, entry_code, step_violations
+from comcore.planning.tracks import Track
+
+__all__ = ["SpaceTimePlanner", "PENALTY"]
+
+#: Cost, in steps, of one close-quarters breach in soft mode.
+PENALTY = 50
+_FREE = 4
+_MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
+
+Episodes = tuple[tuple[int, int, int, int], ...]  # (other index, code, own entry course, other's entry course)
+
+
+class SpaceTimePlanner:
+    """Plans one vessel at a time against ``fixed`` plans of the others."""
+
+    def __init__(
+        self,
+        grid: Grid,
+        fixed: Mapping[str, Path],
+        headings: Mapping[str, Heading | None],
+        at_goal: AtGoal,
+        *,
+        max_expansions: int | None = None,
+    ) -> None:
+        self.grid = grid
+        self.at_goal = at_goal
+        self.ids = sorted(fixed)
+        self.tracks = [Track(fixed[v], headings.get(v), at_goal) for v in self.ids]
+        self.t_static = max((tr.end for tr in self.tracks), default=-1) + 1
+        self.occ: list[dict[Cell, int]] = []
+        for t in range(self.t_static + 1):
+            here: dict[Cell, int] = {}
+            for k, tr in enumerate(self.tracks):
+                c = tr.cell(t)
+                if c is not None:
+                    here[c] = k
+            self.occ.append(here)
+        self.last_visit: dict[Cell, float] = {}
+        for tr in self.tracks:
+            for t, c in enumerate(tr.path):
+                self.last_visit[c] = max(self.last_visit.get(c, -1), t)
+            if self.stay:
+                self.last_visit[tr.path[-1]] = float("inf")
+        cells = grid.width * grid.height
+        self.max_expansions = max_expansions or max(200_000, 60 * cells)
+
+    @property
+    def stay(self) -> bool:
+        return self.at_goal is AtGoal.STAY
+
+    def _occ(self, t: int) -> dict[Cell, int]:
+        return self.occ[min(t, self.t_static)]
+
+    def plan(self, vessel: Vessel, prefix: Path, *, strict: bool = True) -> tuple[Path, int] | None:
+        """The fastest plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal.
+
+        Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
+        """
+        grid, goal, tracks = self.grid, vessel.goal, self.tracks
+        t0 = len(prefix) - 1
+        own = Track(prefix, vessel.heading, self.at_goal)
+        course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
+        start_eps = self._episodes_along(own, t0) if course is not None else ()
+        if prefix[-1] == goal and self._goal_ok(goal, t0):
+            return prefix, 0
+        # node: (cell, course, t, penalty, parent index)
+        nodes: list[tuple[Cell, int, int, int, int]] = [
+            (prefix[-1], _FREE if course is None else int(course), t0, 0, -1)
+        ]
+        eps_of = [start_eps]
+        heap = [(t0 + _manhattan(prefix[-1], goal), -t0, 0)]
+        closed: set[tuple[Cell, int, int, Episodes]] = set()
+        expansions = 0
+        while heap and expansions < self.max_expansions:
+            _, _, n = heappop(heap)
+            cell, h, t, pen, _ = nodes[n]
+            eps = eps_of[n]
+            key = (cell, h, min(t, self.t_static), eps if t < self.t_static else ())
+            if key in closed:
+                continue
+            closed.add(key)
+            expansions += 1
+            occ_next = self._occ(t + 1)
+            occ_now = self._occ(t)
+            options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
+            options.append((h, cell))  # hold: slow down, keep the course
+            for nh, nxt in options:
+                if nxt != cell and not grid.is_water(nxt):
+                    continue
+                if nxt in occ_next:
+                    continue
+                if nxt != cell:
+                    k = occ_now.get(nxt)
+                    if k is not None and tracks[k].cell(t + 1) == cell:
+                        continue
+                if nh == _FREE:  # holding before a first move: course still open
+                    new_eps: Episodes = ()
+                    breaches = 0
+                else:
+                    new_eps, breaches = self._step(eps, cell, nh, nxt, t + 1, occ_next)
+                    if breaches and strict:
+                        continue
+                npen = pen + PENALTY * breaches
+                if nxt == goal and nh != _FREE and self._goal_ok(goal, t + 1):
+                    nodes.append((nxt, nh, t + 1, npen, n))
+                    return self._path(nodes, len(nodes) - 1, prefix), npen // PENALTY
+                nodes.append((nxt, nh, t + 1, npen, n))
+                eps_of.append(new_eps)
+                g = t + 1 + npen
+                heappush(heap, (g + _manhattan(nxt, goal), -g, len(nodes) - 1))
+        return None
+
+    def _goal_ok(self, goal: Cell, t: int) -> bool:
+        return not self.stay or self.last_visit.get(goal, -1) < t
+
+    def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int, occ: dict[Cell, int]) -> tuple[Episodes, int]:
+        active = {e[0]: e for e in eps}
+        out = []
+        breaches = 0
+        for dx in range(-CQ_RANGE, CQ_RANGE + 1):
+            for dy in range(-CQ_RANGE, CQ_RANGE + 1):
+                k = occ.get((nxt[0] + dx, nxt[1] + dy))
+                if k is None:
+                    continue
+                tr = self.tracks[k]
+                e = active.get(k)
+                entry = e is None
+                if e is None:
+                    hk = tr.course(t)
+                    code = entry_code(Heading(h), hk, True, tr.under_way(t))
+                    e = (k, code, h, int(hk) if hk is not None else 0)
+                out.append(e)
+                if e[1] == NOT_JUDGED or not tr.under_way(t):
+                    continue
+                kc = tr.cell(t)
+                assert kc is not None
+                prev = (None, None) if entry else (cell, tr.cell(t - 1))
+                breaches += len(step_violations(e[1], Heading(e[2]), Heading(e[3]), prev[0], nxt, prev[1], kc))
+        out.sort()
+        return tuple(out), breaches
+
+    def _episodes_along(self, own: Track, t_end: int) -> Episodes:
+        """The open episodes at ``t_end`` of a fixed prefix (entry courses as the judge sees them)."""
+        eps: Episodes = ()
+        for t in range(t_end + 1):
+            c = own.cell(t)
+            h = own.course(t)
+            if c is None or h is None:
+                return ()
+            prev_cell = own.cell(t - 1) if t else c
+            eps, _ = self._step(eps, prev_cell if prev_cell is not None else c, int(h), c, t, self._occ(t))
+        return eps
+
+    @staticmethod
+    def _path(nodes: list[tuple[Cell, int, int, int, int]], n: int, prefix: Path) -> Path:
+        tail = []
+        while nodes[n][4] != -1:
+            tail.append(nodes[n][0])
+            n = nodes[n][4]
+        return prefix + tuple(reversed(tail))
+
+
+def _manhattan(a: Cell, b: Cell) -> int:
+    return abs(a[0] - b[0]) + abs(a[1] - b[1])

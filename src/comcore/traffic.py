@@ -1,0 +1,76 @@
+"""Random traffic, reproducible from a seed: the scenes comcore is measured on.
+
+``transit`` traffic: each vessel enters from a border cell (not a corner), heading
+inward, bound for a random cell on the opposite border, as ships crossing an area.
+``land`` is the share of interior cells blocked (borders stay open so that every
+entry and exit is water). A vessel whose goal no legal path reaches is given another
+goal (at most 20 draws) and otherwise left out, so every scene is plannable.
+
+>>> sc = transit_scene(3, width=7, height=7, vessels=5)
+>>> len(sc.vessels), sc.name
+(5, 'transit-7x7-n5-l0-s3')
+"""
+
+from __future__ import annotations
+
+import random
+
+from comcore.errors import NoPathError
+from comcore.model.geometry import Cell, Heading
+from comcore.model.grid import Grid
+from comcore.model.scenario import AtGoal, Scenario
+from comcore.model.vessel import Vessel
+from comcore.planning.astar import HeadingAStar
+
+__all__ = ["transit_scene", "border_entries"]
+
+
+def border_entries(width: int, height: int) -> list[tuple[Cell, Heading]]:
+    """Every non-corner border cell with the heading that points into the grid."""
+    out = [((x, 0), Heading.N) for x in range(1, width - 1)]
+    out += [((x, height - 1), Heading.S) for x in range(1, width - 1)]
+    out += [((0, y), Heading.E) for y in range(1, height - 1)]
+    out += [((width - 1, y), Heading.W) for y in range(1, height - 1)]
+    return out
+
+
+def _opposite(cell: Cell, heading: Heading, width: int, height: int, rng: random.Random) -> Cell:
+    if heading is Heading.N:
+        return (rng.randrange(1, width - 1), height - 1)
+    if heading is Heading.S:
+        return (rng.randrange(1, width - 1), 0)
+    if heading is Heading.E:
+        return (width - 1, rng.randrange(1, height - 1))
+    return (0, rng.randrange(1, height - 1))
+
+
+def transit_scene(
+    seed: int,
+    *,
+    width: int,
+    height: int,
+    vessels: int,
+    land: float = 0.0,
+    at_goal: AtGoal = AtGoal.LEAVE,
+    cell_size: float = 10.0,
+) -> Scenario:
+    """A transit scene; the same arguments always give the same scene."""
+    rng = random.Random(f"transit/{seed}/{width}x{height}/{vessels}/{land}")
+    interior = [(x, y) for x in range(1, width - 1) for y in range(1, height - 1)]
+    blocked = frozenset(rng.sample(interior, round(land * len(interior)))) if land > 0 else frozenset()
+    grid = Grid(width, height, cell_size, blocked)
+    entries = border_entries(width, height)
+    rng.shuffle(entries)
+    finder = HeadingAStar()
+    fleet = []
+    for start, heading in entries[:vessels]:
+        for _ in range(20):
+            v = Vessel(f"v{len(fleet):02d}", start, _opposite(start, heading, width, height, rng), heading)
+            try:
+                finder.find_path(grid, v)
+            except NoPathError:
+                continue
+            fleet.append(v)
+            break
+    name = f"transit-{width}x{height}-n{vessels}-l{round(100 * land)}-s{seed}"
+    return Scenario(name, grid, tuple(fleet), at_goal)
