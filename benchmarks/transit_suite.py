@@ -11,7 +11,6 @@ compliance, and time.
 from __future__ import annotations
 
 import argparse
-import random
 import statistics
 import time
 
@@ -19,31 +18,20 @@ from comcore.errors import NoPathError
 from comcore.planning.close_quarters import judge_plan
 from comcore.planning.solver import solve
 from comcore.planning.validate import validate_plan
-from comcore.traffic import border_entries, transit_scene
-
-SIDES = (7, 10, 15, 20, 32)
-LANDS = (0.0, 0.05, 0.10)
-
-
-def scenes(n: int, seed: int):
-    rng = random.Random(seed)
-    for k in range(n):
-        side = rng.choice(SIDES)
-        cap = min(50, len(border_entries(side, side)))
-        yield transit_scene(k, width=side, height=side, vessels=rng.randint(2, cap), land=rng.choice(LANDS))
+from comcore.traffic import transit_mix
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--scenes", type=int, default=300)
     ap.add_argument("--method", default="comcore")
-    ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--show", type=int, default=5, help="list this many unsolved scenes")
     args = ap.parse_args()
     solved = invalid = judged = compliant = 0
     times, unsolved = [], []
     total = 0
-    for sc in scenes(args.scenes, args.seed):
+    for sc in transit_mix(args.scenes, args.seed):
         total += 1
         t = time.perf_counter()
         try:

@@ -3,8 +3,9 @@
 ``transit`` traffic: each vessel enters from a border cell (not a corner), heading
 inward, bound for a random cell on the opposite border, as ships crossing an area.
 ``land`` is the share of interior cells blocked (borders stay open so that every
-entry and exit is water). A vessel whose goal no legal path reaches is given another
-goal (at most 20 draws) and otherwise left out, so every scene is plannable.
+entry and exit is water). A vessel whose goal no legal path reaches (or, under
+``stay``, whose goal another vessel already has) is given another goal (at most 20
+draws) and otherwise left out, so every scene is plannable.
 
 >>> sc = transit_scene(3, width=7, height=7, vessels=5)
 >>> len(sc.vessels), sc.name
@@ -22,7 +23,7 @@ from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.vessel import Vessel
 from comcore.planning.astar import HeadingAStar
 
-__all__ = ["transit_scene", "border_entries"]
+__all__ = ["transit_scene", "transit_mix", "border_entries", "MIX_SIDES", "MIX_LANDS"]
 
 
 def border_entries(width: int, height: int) -> list[tuple[Cell, Heading]]:
@@ -63,14 +64,35 @@ def transit_scene(
     rng.shuffle(entries)
     finder = HeadingAStar()
     fleet = []
+    goals: set[Cell] = set()
     for start, heading in entries[:vessels]:
         for _ in range(20):
             v = Vessel(f"v{len(fleet):02d}", start, _opposite(start, heading, width, height, rng), heading)
+            if at_goal is AtGoal.STAY and v.goal in goals:
+                continue  # under stay, two vessels bound for one cell could never both arrive
             try:
                 finder.find_path(grid, v)
             except NoPathError:
                 continue
             fleet.append(v)
+            goals.add(v.goal)
             break
     name = f"transit-{width}x{height}-n{vessels}-l{round(100 * land)}-s{seed}"
     return Scenario(name, grid, tuple(fleet), at_goal)
+
+
+#: The mix issue 3 measures on: grids 7×7 to 32×32, 2 to 50 vessels, some land.
+MIX_SIDES = (7, 10, 15, 20, 32)
+MIX_LANDS = (0.0, 0.05, 0.10)
+
+
+def transit_mix(count: int, seed: int, *, max_vessels: int = 50, sides: tuple[int, ...] = MIX_SIDES) -> list[Scenario]:
+    """``count`` transit scenes of random size, fleet (2 to as many as the borders hold, at most
+    ``max_vessels``) and land share, all drawn from ``seed``."""
+    rng = random.Random(f"mix/{seed}")
+    out = []
+    for k in range(count):
+        side = rng.choice(sides)
+        cap = min(max_vessels, len(border_entries(side, side)))
+        out.append(transit_scene(k, width=side, height=side, vessels=rng.randint(2, cap), land=rng.choice(MIX_LANDS)))
+    return out

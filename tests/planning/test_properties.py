@@ -6,6 +6,7 @@ from hypothesis import strategies as st
 from comcore.errors import NoPathError
 from comcore.io.scenario_file import scenario_from_mapping
 from comcore.model.conflict import ConflictKind
+from comcore.planning.close_quarters import judge_plan
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.solver import solve
 from comcore.planning.validate import validate_plan
@@ -53,6 +54,9 @@ def test_every_solved_answer_validates_and_every_unresolved_names_a_conflict(doc
     if sol.solved:
         assert validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()) == []
         assert not sol.unresolved
+        reported = {d.vessels for d in sol.departures}
+        for ep in judge_plan(sc, sol.paths):
+            assert not ep.judged or ep.compliant or (ep.a, ep.b) in reported
     else:
         assert sol.unresolved
         u = sol.unresolved[0]

@@ -31,7 +31,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from comcore.model.conflict import Path
-from comcore.model.geometry import DELTAS, Cell, Heading
+from comcore.model.geometry import DELTAS, Cell
 from comcore.model.scenario import Scenario
 from comcore.planning.tracks import Track
 
@@ -51,15 +51,16 @@ HEAD_ON, A_GIVES_WAY, B_GIVES_WAY, NOT_JUDGED = 0, 1, 2, 3
 CQ_RANGE = 2
 
 
-def entry_code(ha: Heading | None, hb: Heading | None, a_under_way: bool, b_under_way: bool) -> int:
+def entry_code(ha: int | None, hb: int | None, a_under_way: bool, b_under_way: bool) -> int:
     """How an episode entered on courses ``ha`` and ``hb`` is judged."""
     if ha is None or hb is None or not (a_under_way and b_under_way):
         return NOT_JUDGED
-    if hb == ha.reciprocal:
+    turn = (hb - ha) % 4  # quarter turns clockwise from a's course to b's (plain ints: this is a hot path)
+    if turn == 2:
         return HEAD_ON
-    if hb == ha.port:  # b comes from a's starboard side, crossing to port: a keeps out of the way
+    if turn == 3:  # b's course is a's turned to port: b comes from a's starboard side, a keeps out of the way
         return A_GIVES_WAY
-    if ha == hb.port:
+    if turn == 1:
         return B_GIVES_WAY
     return NOT_JUDGED  # same course: overtaking, judged elsewhere
 
@@ -71,8 +72,8 @@ def _dot(d: Cell, h: int) -> int:
 
 def step_violations(
     code: int,
-    ha0: Heading,
-    hb0: Heading,
+    ha0: int,
+    hb0: int,
     a_prev: Cell | None,
     a_now: Cell,
     b_prev: Cell | None,

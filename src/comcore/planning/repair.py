@@ -31,7 +31,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
-from comcore.model.scenario import Scenario
+from comcore.model.geometry import Cell
+from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action
 from comcore.model.vessel import Vessel
 from comcore.planning.close_quarters import judge_plan, tracks_for
@@ -61,6 +62,9 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
     certified: set[str] = set()
     nodes: list[Node] = []
     encounters: list[Encounter] = []
+    shared = _shared_goal(scenario, paths)
+    if shared is not None:
+        return Outcome(paths, nodes, encounters, [shared], [])
     splices_used = 0
     prioritised_done = False
     bound = max_iterations + len(vessels) + 2
@@ -103,6 +107,23 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
     nodes.append(Node(len(nodes)))
     return Outcome(paths, nodes, encounters, [], _departures(scenario, paths))
+
+
+def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | None:
+    """Under ``stay`` two vessels bound for one cell can never both arrive: say so at once."""
+    if scenario.at_goal is not AtGoal.STAY:
+        return None
+    first: dict[Cell, str] = {}
+    for v in scenario.vessels:
+        if v.goal in first:
+            # Both moored there from the later arrival on: a real vertex conflict of the phase-1 plans.
+            when = max(len(paths[first[v.goal]]), len(paths[v.id])) - 1
+            c = Conflict.vertex(when, v.goal, first[v.goal], v.id)
+            a, b = c.vessels
+            reason = f"{a} and {b} are both bound for {list(v.goal)} and at_goal is stay: only one can be there"
+            return Unresolved(c, "unclassified", None, None, reason)
+        first[v.goal] = v.id
+    return None
 
 
 def _record(nodes, encounters, problem, encounter, splices, paths) -> None:  # type: ignore[no-untyped-def]

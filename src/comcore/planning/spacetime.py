@@ -38,6 +38,7 @@ __all__ = ["SpaceTimePlanner", "PENALTY"]
 #: Cost, in steps, of one close-quarters breach in soft mode.
 PENALTY = 50
 _FREE = 4
+_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
 
 Episodes = tuple[tuple[int, int, int, int], ...]  # (other index, code, own entry course, other's entry course)
@@ -60,20 +61,40 @@ class SpaceTimePlanner:
         self.ids = sorted(fixed)
         self.tracks = [Track(fixed[v], headings.get(v), at_goal) for v in self.ids]
         self.t_static = max((tr.end for tr in self.tracks), default=-1) + 1
-        self.occ: list[dict[Cell, int]] = []
+        # Per step: the cells the others occupy and the moves they make (from, to). Their plans
+        # may still conflict among themselves, so nothing here assumes one vessel per cell.
+        self.occ: list[set[Cell]] = []
+        self.moves: list[set[tuple[Cell, Cell]]] = []
         for t in range(self.t_static + 1):
-            here: dict[Cell, int] = {}
-            for k, tr in enumerate(self.tracks):
-                c = tr.cell(t)
+            here: set[Cell] = set()
+            moves: set[tuple[Cell, Cell]] = set()
+            for tr in self.tracks:
+                c, n = tr.cell(t), tr.cell(t + 1)
                 if c is not None:
-                    here[c] = k
+                    here.add(c)
+                    if n is not None and n != c:
+                        moves.add((c, n))
             self.occ.append(here)
+            self.moves.append(moves)
         self.last_visit: dict[Cell, float] = {}
         for tr in self.tracks:
             for t, c in enumerate(tr.path):
                 self.last_visit[c] = max(self.last_visit.get(c, -1), t)
             if self.stay:
                 self.last_visit[tr.path[-1]] = float("inf")
+        # Cells within close-quarters range of some vessel, per step: far from all of them a
+        # move needs no close-quarters bookkeeping (most moves, in open water).
+        self.near: list[dict[Cell, list[int]]] = []
+        for t in range(self.t_static + 1):
+            near: dict[Cell, list[int]] = {}
+            for k, tr in enumerate(self.tracks):
+                c = tr.cell(t)
+                if c is None:
+                    continue
+                for dx in _SPAN:
+                    for dy in _SPAN:
+                        near.setdefault((c[0] + dx, c[1] + dy), []).append(k)
+            self.near.append(near)
         cells = grid.width * grid.height
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
 
@@ -81,7 +102,7 @@ class SpaceTimePlanner:
     def stay(self) -> bool:
         return self.at_goal is AtGoal.STAY
 
-    def _occ(self, t: int) -> dict[Cell, int]:
+    def _occ(self, t: int) -> set[Cell]:
         return self.occ[min(t, self.t_static)]
 
     def plan(self, vessel: Vessel, prefix: Path, *, strict: bool = True) -> tuple[Path, int] | None:
@@ -89,7 +110,7 @@ class SpaceTimePlanner:
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
         """
-        grid, goal, tracks = self.grid, vessel.goal, self.tracks
+        grid, goal = self.grid, vessel.goal
         t0 = len(prefix) - 1
         own = Track(prefix, vessel.heading, self.at_goal)
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
@@ -114,7 +135,7 @@ class SpaceTimePlanner:
             closed.add(key)
             expansions += 1
             occ_next = self._occ(t + 1)
-            occ_now = self._occ(t)
+            moves_now = self.moves[min(t, self.t_static)]
             options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
             options.append((h, cell))  # hold: slow down, keep the course
             for nh, nxt in options:
@@ -122,15 +143,13 @@ class SpaceTimePlanner:
                     continue
                 if nxt in occ_next:
                     continue
-                if nxt != cell:
-                    k = occ_now.get(nxt)
-                    if k is not None and tracks[k].cell(t + 1) == cell:
-                        continue
+                if nxt != cell and (nxt, cell) in moves_now:
+                    continue  # a swap: the hulls would pass through each other
                 if nh == _FREE:  # holding before a first move: course still open
                     new_eps: Episodes = ()
                     breaches = 0
                 else:
-                    new_eps, breaches = self._step(eps, cell, nh, nxt, t + 1, occ_next)
+                    new_eps, breaches = self._step(eps, cell, nh, nxt, t + 1)
                     if breaches and strict:
                         continue
                 npen = pen + PENALTY * breaches
@@ -146,29 +165,33 @@ class SpaceTimePlanner:
     def _goal_ok(self, goal: Cell, t: int) -> bool:
         return not self.stay or self.last_visit.get(goal, -1) < t
 
-    def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int, occ: dict[Cell, int]) -> tuple[Episodes, int]:
+    def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int) -> tuple[Episodes, int]:
+        """The episodes open after moving ``cell -> nxt`` on course ``h`` at step ``t``, and the breaches."""
+        near = self.near[min(t, self.t_static)].get(nxt)
+        if near is None:
+            return (), 0
         active = {e[0]: e for e in eps}
         out = []
         breaches = 0
-        for dx in range(-CQ_RANGE, CQ_RANGE + 1):
-            for dy in range(-CQ_RANGE, CQ_RANGE + 1):
-                k = occ.get((nxt[0] + dx, nxt[1] + dy))
-                if k is None:
-                    continue
-                tr = self.tracks[k]
-                e = active.get(k)
-                entry = e is None
-                if e is None:
-                    hk = tr.course(t)
-                    code = entry_code(Heading(h), hk, True, tr.under_way(t))
-                    e = (k, code, h, int(hk) if hk is not None else 0)
-                out.append(e)
-                if e[1] == NOT_JUDGED or not tr.under_way(t):
-                    continue
-                kc = tr.cell(t)
-                assert kc is not None
-                prev = (None, None) if entry else (cell, tr.cell(t - 1))
-                breaches += len(step_violations(e[1], Heading(e[2]), Heading(e[3]), prev[0], nxt, prev[1], kc))
+        for k in near:
+            tr = self.tracks[k]
+            e = active.get(k)
+            under_way = tr.under_way(t)
+            if e is None:
+                hk = tr.course(t)
+                e = (k, entry_code(h, hk, True, under_way), h, 0 if hk is None else int(hk))
+                entry = True
+            else:
+                entry = False
+            out.append(e)
+            if e[1] == NOT_JUDGED or not under_way:
+                continue
+            kc = tr.cell(t)
+            assert kc is not None
+            if entry:
+                breaches += len(step_violations(e[1], e[2], e[3], None, nxt, None, kc))
+            else:
+                breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, tr.cell(t - 1), kc))
         out.sort()
         return tuple(out), breaches
 
@@ -181,7 +204,7 @@ class SpaceTimePlanner:
             if c is None or h is None:
                 return ()
             prev_cell = own.cell(t - 1) if t else c
-            eps, _ = self._step(eps, prev_cell if prev_cell is not None else c, int(h), c, t, self._occ(t))
+            eps, _ = self._step(eps, prev_cell if prev_cell is not None else c, int(h), c, t)
         return eps
 
     @staticmethod
