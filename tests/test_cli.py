@@ -124,3 +124,64 @@ def test_console_script_runs_without_traceback(tmp_path):
     )
     assert r.returncode == 2
     assert r.stderr.strip() == f"comcore: error: {bad}: grid.height: missing"
+
+
+def test_explain_prints_each_encounter_in_words(capsys):
+    assert main(["solve", CROSSING, "--explain"]) == 0
+    out = capsys.readouterr().out
+    assert "red, give-way under Rule 15, alters to starboard and passes astern of blue: +2 steps" in out
+    assert "blue, stand-on under Rule 17, keeps her course and speed" in out
+
+
+def test_method_paper_leaves_a_swap_unresolved_and_comcore_solves_it(tmp_path, capsys):
+    sc = tmp_path / "swap.yaml"
+    sc.write_text(
+        "grid: {width: 5, height: 3}\nvessels:\n"
+        "  - {id: a, start: [1, 1], goal: [4, 1], heading: E}\n"
+        "  - {id: b, start: [2, 1], goal: [0, 1], heading: W}\n"
+    )
+    assert main(["solve", str(sc), "--method", "paper"]) == 1
+    assert main(["solve", str(sc), "-o", str(tmp_path / "s.json")]) == 0
+    assert main(["check", str(sc), str(tmp_path / "s.json"), "--colregs"]) == 0
+    out = capsys.readouterr().out
+    assert "head-on a & b: compliant" in out
+
+
+def test_check_colregs_flags_a_starboard_to_starboard_pass(tmp_path, capsys):
+    sc = tmp_path / "lanes.yaml"
+    sc.write_text(
+        "grid: {width: 9, height: 5}\nvessels:\n"
+        "  - {id: a, start: [0, 3], goal: [8, 3], heading: E}\n"
+        "  - {id: b, start: [8, 2], goal: [0, 2], heading: W}\n"
+    )
+    sol = tmp_path / "lanes.json"
+    sol.write_text(
+        json.dumps(
+            {
+                "format": "comcore.solution/1",
+                "paths": {"a": [[x, 3] for x in range(9)], "b": [[x, 2] for x in range(8, -1, -1)]},
+            }
+        )
+    )
+    assert main(["check", str(sc), str(sol)]) == 0  # valid: no shared cell, no swap
+    assert main(["check", str(sc), str(sol), "--colregs"]) == 1
+    assert "pass starboard to starboard" in capsys.readouterr().out
+
+
+def test_check_accepts_reported_holds_only(tmp_path, capsys):
+    out = tmp_path / "c.json"
+    sc = tmp_path / "c.yaml"
+    sc.write_text(
+        "grid: {width: 7, height: 7}\nvessels:\n"
+        "  - {id: red, start: [0, 3], goal: [3, 3], heading: E}\n"
+        "  - {id: blue, start: [3, 0], goal: [3, 6], heading: N}\n"
+    )
+    assert main(["solve", str(sc), "-o", str(out)]) == 0
+    doc = json.loads(out.read_text())
+    assert doc["speed_changes"], "the give-way red slows down to pass astern"
+    assert main(["check", str(sc), str(out)]) == 0
+    doc["speed_changes"] = {}
+    out.write_text(json.dumps(doc))
+    capsys.readouterr()
+    assert main(["check", str(sc), str(out)]) == 1
+    assert "holds" in capsys.readouterr().out

@@ -80,6 +80,18 @@ def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *,
         if solution is not None:
             _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=1.2, alpha=0.55)
             _line(ax, solution.paths[v.id], L, off, color=c, linestyle="-", linewidth=2.2, label=v.id)
+            held = sorted({solution.paths[v.id][t] for t in solution.speed_changes().get(v.id, ())})
+            if held:  # where she slows down (holds a cell): a speed change
+                ax.plot(
+                    [(x + 0.5) * L + off for x, _ in held],
+                    [(y + 0.5) * L + off for _, y in held],
+                    "s",
+                    markersize=8,
+                    markerfacecolor="none",
+                    markeredgecolor=c,
+                    markeredgewidth=1.5,
+                    zorder=6,
+                )
         sx, sy = g.centre_m(v.start)
         gx, gy = g.centre_m(v.goal)
         ax.plot(sx, sy, "o", color=c, markersize=9, zorder=5, markeredgecolor="black", markeredgewidth=0.6)
@@ -93,6 +105,8 @@ def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *,
                 arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.5},
                 zorder=6,
             )
+    if solution is not None and solution.speed_changes():
+        ax.plot([], [], "s", markerfacecolor="none", markeredgecolor="0.3", label="slows down (holds)")
     ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
     if solution is not None and n <= 12:
         ax.legend(
