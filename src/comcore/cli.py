@@ -57,6 +57,22 @@ def _parser() -> argparse.ArgumentParser:
     d = sub.add_parser("demo", help="solve and draw the paper's scenarios")
     d.add_argument("--out", default="comcore-demo", metavar="DIR", help="folder for figures (default ./comcore-demo)")
 
+    sm = sub.add_parser("simulate", help="fly a scenario in continuous time (online COMCORE, or a given solution)")
+    sm.add_argument("scenario", metavar="SCENARIO")
+    sm.add_argument("--solution", metavar="FILE", help="fly this solution (offline) instead of replanning online")
+    sm.add_argument("-o", "--out", metavar="TRACE.csv", help="write the trace: one row per vessel per sample")
+    sm.add_argument("--animate", metavar="OUT.gif", help="write an animated GIF")
+    sm.add_argument("--plot", metavar="OUT.png", help="write a figure of the tracks flown")
+    sm.add_argument(
+        "--trigger-cells",
+        type=float,
+        default=3.0,
+        metavar="N",
+        help="replan when two vessels come within N cells (default 3, the paper's 30 m)",
+    )
+    sm.add_argument("--dt", type=float, default=0.1, metavar="S", help="time step, seconds (default 0.1)")
+    sm.add_argument("--json", action="store_true", help="print the summary as JSON")
+
     pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
     pl.add_argument("scenario", metavar="SCENARIO")
     pl.add_argument("solution", nargs="?", metavar="SOLUTION")
@@ -184,7 +200,74 @@ def _plot(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-_COMMANDS = {"solve": _solve, "check": _check, "demo": _demo, "plot": _plot}
+def _simulate(args: argparse.Namespace) -> int:
+    import json
+
+    from comcore.sim.metrics import summarise
+    from comcore.sim.simulator import SimConfig, simulate
+
+    if not 0 < args.dt <= 1.0:
+        raise InputError("--dt", None, f"must be above 0 and at most 1 second, not {args.dt}")
+    if not 0 < args.trigger_cells <= 100:
+        raise InputError("--trigger-cells", None, f"must be above 0 and at most 100, not {args.trigger_cells}")
+    scenario = load_scenario(args.scenario)
+    solution = read_solution(args.solution) if args.solution else None
+    if solution is not None:
+        problems = validate_plan(scenario, solution.paths, holds_allowed=True)
+        if problems:
+            raise InputError(args.solution, "paths", f"not a plan for {scenario.name}: {problems[0].message}")
+    result = simulate(scenario, solution, SimConfig(dt=args.dt, trigger_cells=args.trigger_cells))
+    summary = summarise(result)
+    if args.out:
+        from comcore.io.trace_file import write_trace
+
+        write_trace(result.samples, args.out)
+    if args.plot:
+        from comcore.viz.motion import save_run_figure
+
+        save_run_figure(args.plot, result)
+    if args.animate:
+        from comcore.viz.motion import save_animation
+
+        save_animation(args.animate, result, progress=sys.stderr.isatty())
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print("\n".join(_simulation_lines(summary)))
+    bad = summary["disagreements"] or summary["failed_replans"] or not summary["all_arrived"]
+    for e in summary["events"]:
+        if not e["agreed"]:
+            print(
+                f"comcore: error: t={e['t']} s: vessels {', '.join(e['vessels'])} disagree: {e['detail']}",
+                file=sys.stderr,
+            )
+    if summary["min_hull_clearance_m"] < 0:
+        print(f"comcore: error: hulls touch at t={summary['min_separation_t']} s", file=sys.stderr)
+        bad = True
+    return EXIT_UNSOLVED if bad else EXIT_OK
+
+
+def _simulation_lines(summary: dict) -> list[str]:  # type: ignore[type-arg]
+    lines = [
+        f"{summary['scenario']}: simulated, step {summary['step_s']} s per cell; "
+        f"{summary['replans']} replan(s), {summary['disagreements']} disagreement(s)",
+        f"  closest approach {summary['min_separation_m']:.2f} m between "
+        f"{' and '.join(summary['min_separation_vessels'] or [])}"
+        f" at t={summary['min_separation_t']} s (hull clearance {summary['min_hull_clearance_m']:.2f} m)",
+    ]
+    for e in summary["events"]:
+        agreed = "agreed" if e["agreed"] else "DISAGREED"
+        lines.append(
+            f"  t={e['t']} s replan of {', '.join(e['vessels'])}: {e['status']}, {agreed}"
+            + (f"; {'; '.join(e['encounters'][:4])}" if e["encounters"] else "")
+        )
+    for vid, v in summary["vessels"].items():
+        when = f"arrived at {v['time_s']} s (phase 1: {v['phase1_time_s']} s)" if v["arrived"] else "DID NOT ARRIVE"
+        lines.append(f"  {vid}: {when}; sailed {v['distance_m']} m (phase 1: {v['phase1_distance_m']} m)")
+    return lines
+
+
+_COMMANDS = {"solve": _solve, "check": _check, "demo": _demo, "plot": _plot, "simulate": _simulate}
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -29,9 +29,21 @@ def scenario_path(name: str) -> Path:
     return Path(str(ref))
 
 
-def run_demo(out_dir: Path, echo: Callable[[str], None] = print) -> int:
-    """Solve, summarise and draw every demo scenario; the number left unresolved."""
+#: The paper's lake setting (70 m × 70 m, 10 m cells, COMCORE triggered at 30 m), flown online.
+LAKE_RUNS = ("paper-head-on", "paper-crossing")
+ANIMATED = "paper-head-on"
+
+
+def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: bool = True) -> int:
+    """Solve, summarise and draw every demo scenario, then fly the lake runs online.
+
+    Returns the number of problems (unresolved scenarios, disagreeing or unsafe runs).
+    """
+    from comcore.io.trace_file import write_trace
+    from comcore.sim.metrics import summarise
+    from comcore.sim.simulator import SimConfig, simulate
     from comcore.viz.figure import save_plan_figure
+    from comcore.viz.motion import save_animation, save_run_figure
 
     out_dir.mkdir(parents=True, exist_ok=True)
     failures = 0
@@ -42,6 +54,23 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print) -> int:
         for line in summary_lines(scenario, solution):
             echo(line)
         write_solution(solution, out_dir / f"{name}.json")
+        save_plan_figure(out_dir / f"{name}-before.png", scenario, solution, before=True)
         save_plan_figure(out_dir / f"{name}.png", scenario, solution)
-    echo(f"figures and solution files written to {out_dir}/")
+    echo("")
+    echo("The lake setting (70 m x 70 m, 10 m cells, 2 knots), flown online: COMCORE starts at 30 m")
+    for name in LAKE_RUNS:
+        scenario = load_scenario(scenario_path(name))
+        result = simulate(scenario, None, SimConfig(trigger_cells=3.0))
+        summary = summarise(result)
+        failures += bool(summary["disagreements"] or summary["min_hull_clearance_m"] < 0 or not summary["all_arrived"])
+        events = "; ".join(f"t={e['t']:.0f} s {', '.join(e['encounters'])}" for e in summary["events"])
+        echo(
+            f"{name}: {summary['replans']} replan(s) [{events}], {summary['disagreements']} disagreement(s); "
+            f"closest approach {summary['min_separation_m']:.1f} m"
+        )
+        write_trace(result.samples, out_dir / f"{name}-trace.csv")
+        save_run_figure(out_dir / f"{name}-sim.png", result)
+        if animate and name == ANIMATED:
+            save_animation(out_dir / f"{name}.gif", result)
+    echo(f"figures, animation, traces and solution files written to {out_dir}/")
     return failures

@@ -27,13 +27,19 @@ from comcore.io.documents import read_document
 from comcore.model.geometry import Cell, Heading
 from comcore.model.grid import MAX_SIDE, Grid
 from comcore.model.scenario import AtGoal, Scenario
-from comcore.model.vessel import Vessel
+from comcore.model.vessel import DEFAULT_LENGTH_M, DEFAULT_SPEED_MPS, DEFAULT_TURN_RATE_DPS, Vessel
 
 __all__ = ["load_scenario", "scenario_from_mapping", "scenario_to_mapping"]
 
 _TOP_KEYS = {"name", "grid", "at_goal", "vessels"}
 _GRID_KEYS = {"width", "height", "cell_size", "obstacles"}
-_VESSEL_KEYS = {"id", "start", "goal", "heading", "meta"}
+_VESSEL_KEYS = {"id", "start", "goal", "heading", "meta", "speed", "length", "turn_rate"}
+#: (default, largest accepted) of each motion field; all must be positive.
+_MOTION = {
+    "speed": (DEFAULT_SPEED_MPS, 50.0),
+    "length": (DEFAULT_LENGTH_M, 500.0),
+    "turn_rate": (DEFAULT_TURN_RATE_DPS, 360.0),
+}
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -148,7 +154,18 @@ def _vessel(ck: _Checker, raw: Any, field: str, grid: Grid) -> Vessel:
     meta = v.get("meta", {})
     if not isinstance(meta, Mapping):
         raise ck.fail(f"{field}.meta", f"must be a mapping, not {_kind(meta)}")
-    return Vessel(str(vid), cells["start"], cells["goal"], heading, MappingProxyType(dict(meta)))
+    motion = {
+        key: _positive(ck, v.get(key, default), f"{field}.{key}", high) for key, (default, high) in _MOTION.items()
+    }
+    return Vessel(str(vid), cells["start"], cells["goal"], heading, MappingProxyType(dict(meta)), **motion)
+
+
+def _positive(ck: _Checker, value: Any, field: str, high: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ck.fail(field, f"must be a number, not {value!r}")
+    if not 0 < value <= high:
+        raise ck.fail(field, f"must be above 0 and at most {high:g}, not {value!r}")
+    return float(value)
 
 
 def _check_fleet(ck: _Checker, vessels: list[Vessel]) -> None:
@@ -180,6 +197,9 @@ def scenario_to_mapping(scenario: Scenario) -> dict[str, Any]:
             d["heading"] = v.heading.name
         if v.meta:
             d["meta"] = dict(v.meta)
+        for key, (default, _) in _MOTION.items():
+            if getattr(v, key) != default:
+                d[key] = getattr(v, key)
         vessels.append(d)
     return {"name": scenario.name, "grid": grid, "at_goal": scenario.at_goal.value, "vessels": vessels}
 

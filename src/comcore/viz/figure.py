@@ -49,8 +49,11 @@ def vessel_colours(ids: list[str]) -> dict[str, Any]:
     return out
 
 
-def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *, title: str | None = None) -> None:
-    """Draw ``scenario`` (and ``solution`` if given) on ``ax``."""
+def draw_plan(
+    ax: Axes, scenario: Scenario, solution: Solution | None = None, *, title: str | None = None, before: bool = False
+) -> None:
+    """Draw ``scenario`` and, if given, ``solution``: resolved paths solid over the phase-1 ones
+    dashed, or with ``before`` only the phase-1 paths and the conflicts they would meet."""
     from matplotlib.patches import Rectangle
 
     g = scenario.grid
@@ -72,14 +75,19 @@ def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *,
     colours = vessel_colours(ids)
     n = len(ids)
     offsets = {vid: ((k - (n - 1) / 2) * min(0.05, 0.4 / max(n, 1))) * L for k, vid in enumerate(ids)}
-    if solution is not None:
+    if solution is not None and before:
+        _draw_conflicts(ax, scenario, solution, L)
+    elif solution is not None:
         _draw_encounters(ax, solution, L)
     for v in scenario.vessels:
         c = colours[v.id]
         off = offsets[v.id]
-        if solution is not None:
+        if solution is not None and before:
+            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=2.0, label=v.id)
+        elif solution is not None:
             _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=1.2, alpha=0.55)
             _line(ax, solution.paths[v.id], L, off, color=c, linestyle="-", linewidth=2.2, label=v.id)
+        if solution is not None and not before:
             held = sorted({solution.paths[v.id][t] for t in solution.speed_changes().get(v.id, ())})
             if held:  # where she slows down (holds a cell): a speed change
                 ax.plot(
@@ -105,14 +113,14 @@ def draw_plan(ax: Axes, scenario: Scenario, solution: Solution | None = None, *,
                 arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.5},
                 zorder=6,
             )
-    if solution is not None and solution.speed_changes():
+    if solution is not None and not before and solution.speed_changes():
         ax.plot([], [], "s", markerfacecolor="none", markeredgecolor="0.3", label="slows down (holds)")
     ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
     if solution is not None and n <= 12:
         ax.legend(
             loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title="vessels", title_fontsize=8, frameon=False
         )
-    ax.set_title(title or _title(scenario, solution), fontsize=10)
+    ax.set_title(title or _title(scenario, solution, before), fontsize=10)
 
 
 def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **kw: Any) -> None:
@@ -172,7 +180,26 @@ def _encounter_label(k: int, e: Any) -> str:
     return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}"
 
 
-def _title(scenario: Scenario, solution: Solution | None) -> str:
+def _draw_conflicts(ax: Axes, scenario: Scenario, solution: Solution, L: float) -> None:
+    from comcore.planning.conflicts import iter_conflicts
+
+    for c in iter_conflicts(solution.initial_paths, scenario.at_goal):
+        x, y = c.cell
+        ax.plot((x + 0.5) * L, (y + 0.5) * L, "X", color="crimson", markersize=13, zorder=8, markeredgecolor="white")
+        ax.text(
+            (x + 0.5) * L,
+            (y + 0.85) * L,
+            f"{c.kind.value} t={c.time}",
+            ha="center",
+            fontsize=6,
+            color="crimson",
+            zorder=8,
+        )
+
+
+def _title(scenario: Scenario, solution: Solution | None, before: bool = False) -> str:
+    if solution is not None and before:
+        return f"{scenario.name}: before COMCORE (phase-1 paths)\n× marks where they would collide"
     if solution is None:
         return f"{scenario.name}: {len(scenario.vessels)} vessels"
     added = sum(solution.steps_added().values())
@@ -183,7 +210,13 @@ def _title(scenario: Scenario, solution: Solution | None) -> str:
 
 
 def save_plan_figure(
-    path: str | Path, scenario: Scenario, solution: Solution | None = None, *, title: str | None = None, dpi: int = 130
+    path: str | Path,
+    scenario: Scenario,
+    solution: Solution | None = None,
+    *,
+    title: str | None = None,
+    dpi: int = 130,
+    before: bool = False,
 ) -> None:
     """Draw and write a PNG atomically (headless: no pyplot, no display needed)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -193,7 +226,7 @@ def save_plan_figure(
     fig = Figure(figsize=(side, 5.4))
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
-    draw_plan(ax, scenario, solution, title=title)
+    draw_plan(ax, scenario, solution, title=title, before=before)
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)

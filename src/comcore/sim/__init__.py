@@ -1,0 +1,1 @@
+"""Vessels in motion: kinematics, guidance along timed grid plans, the online simulator."""

@@ -1,0 +1,185 @@
+"""Figures and animations of simulated runs (headless: Agg canvas, GIF through Pillow)."""
+
+from __future__ import annotations
+
+import io
+import math
+from collections import defaultdict
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from comcore.io.atomic import write_bytes_atomic
+from comcore.viz.figure import vessel_colours
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from comcore.sim.simulator import SimResult
+
+__all__ = ["save_run_figure", "save_animation"]
+
+
+def _background(ax: Axes, result: SimResult) -> None:
+    from matplotlib.patches import Rectangle
+
+    g = result.scenario.grid
+    L = g.cell_size
+    ax.set_xlim(0, g.width * L)
+    ax.set_ylim(0, g.height * L)  # north-up
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    if g.width <= 64 and g.height <= 64:
+        ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
+        ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
+        ax.grid(which="minor", color="0.88", linewidth=0.6)
+    for x, y in sorted(g.obstacles):
+        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="0.55", edgecolor="0.4", linewidth=0.5))
+    ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
+
+
+def _tracks(result: SimResult) -> dict[str, list[tuple[float, float, float, float]]]:
+    out: dict[str, list[tuple[float, float, float, float]]] = defaultdict(list)
+    for s in result.samples:
+        out[s.vessel].append((s.t, s.x, s.y, s.heading))
+    return out
+
+
+def _centres(path: Any, L: float) -> tuple[list[float], list[float]]:
+    return [(x + 0.5) * L for x, _ in path], [(y + 0.5) * L for _, y in path]
+
+
+def save_run_figure(path: str | Path, result: SimResult, *, dpi: int = 130) -> None:
+    """Tracks flown (solid), phase-1 plans (dashed), starts ●, goals +, replans marked ×."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.6, 5.4))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    _background(ax, result)
+    L = result.scenario.grid.cell_size
+    colours = vessel_colours([v.id for v in result.scenario.vessels])
+    tracks = _tracks(result)
+    for v in result.scenario.vessels:
+        c = colours[v.id]
+        xs, ys = _centres(result.phase1[v.id], L)
+        ax.plot(xs, ys, "--", color=c, alpha=0.45, linewidth=1.1)
+        tr = tracks[v.id]
+        ax.plot([p[1] for p in tr], [p[2] for p in tr], "-", color=c, linewidth=2.0, label=v.id)
+        for t0, _ in result.plans[v.id][1:]:
+            p = min(tr, key=lambda q: abs(q[0] - t0))
+            ax.plot(p[1], p[2], "x", color=c, markersize=8, markeredgewidth=2)
+        sx, sy = result.scenario.grid.centre_m(v.start)
+        gx, gy = result.scenario.grid.centre_m(v.goal)
+        ax.plot(sx, sy, "o", color=c, markersize=8, markeredgecolor="black", markeredgewidth=0.6)
+        ax.plot(gx, gy, "+", color=c, markersize=13, markeredgewidth=2.5)
+    from comcore.sim.metrics import closest_approach
+
+    ca = closest_approach(result)
+    ax.set_title(
+        f"{result.scenario.name}: simulated, {len(result.events)} replan(s)\n"
+        f"closest approach {ca['separation_m']:.1f} m at t={ca['t']} s (× = replan)",
+        fontsize=10,
+    )
+    if len(result.scenario.vessels) <= 12:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def _glyph(x: float, y: float, heading: float, length: float) -> list[tuple[float, float]]:
+    """A boat outline, bow pointing along ``heading`` (clockwise from north)."""
+    h = math.radians(heading)
+    fwd = (math.sin(h), math.cos(h))
+    stb = (math.cos(h), -math.sin(h))
+    pts = [(0.6, 0.0), (-0.4, 0.35), (-0.4, -0.35)]
+    return [(x + length * (a * fwd[0] + b * stb[0]), y + length * (a * fwd[1] + b * stb[1])) for a, b in pts]
+
+
+def save_animation(
+    path: str | Path, result: SimResult, *, fps: int = 8, max_frames: int = 240, dpi: int = 80, progress: bool = True
+) -> int:
+    """Write an animated GIF of the run; returns the number of frames.
+
+    Vessel glyphs turned to their heading, trails, each vessel's current plan, and the
+    latest replan (its group ringed, its encounters written) highlighted for a while.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Circle, Polygon
+    from PIL import Image
+
+    sc = result.scenario
+    L = sc.grid.cell_size
+    tracks = _tracks(result)
+    end = max(s.t for s in result.samples)
+    frame_dt = max(1.0, end / max_frames)
+    times = [k * frame_dt for k in range(int(end / frame_dt) + 1)]
+    colours = vessel_colours([v.id for v in sc.vessels])
+    glyph_len = max(L * 0.45, max(v.length for v in sc.vessels))  # visible even when hulls are small
+    frames = []
+    fig = Figure(figsize=(6.0, 6.0))
+    canvas = FigureCanvasAgg(fig)
+    bar = None
+    if progress:
+        from rich.console import Console
+        from rich.progress import Progress
+
+        bar = Progress(console=Console(stderr=True), transient=True)
+        bar.start()
+        task = bar.add_task(f"rendering {Path(path).name}", total=len(times))
+    try:
+        for t in times:
+            fig.clear()
+            ax = fig.add_subplot()
+            _background(ax, result)
+            event = next((e for e in reversed(result.events) if e.t <= t < e.t + 8 * result.step_s), None)
+            for v in sc.vessels:
+                c = colours[v.id]
+                pts = [p for p in tracks[v.id] if p[0] <= t]
+                if not pts:
+                    continue
+                if pts[-1][0] < t - 1.0 and sc.at_goal.value == "leave":
+                    continue  # she has left the area
+                plan = [p for t0, p in result.plans[v.id] if t0 <= t][-1]
+                xs, ys = _centres(plan, L)
+                ax.plot(xs, ys, ":", color=c, alpha=0.6, linewidth=1.0)
+                trail = [p for p in pts if p[0] >= t - 12 * result.step_s]
+                ax.plot([p[1] for p in trail], [p[2] for p in trail], "-", color=c, linewidth=2.0, alpha=0.8)
+                _, x, y, hd = pts[-1]
+                ax.add_patch(
+                    Polygon(
+                        _glyph(x, y, hd, glyph_len),
+                        closed=True,
+                        facecolor=c,
+                        edgecolor="black",
+                        linewidth=0.6,
+                        zorder=5,
+                    )
+                )
+                if event is not None and v.id in event.vessels:
+                    ax.add_patch(Circle((x, y), 0.6 * L, fill=False, edgecolor="crimson", linewidth=1.2, zorder=4))
+                gx, gy = sc.grid.centre_m(v.goal)
+                ax.plot(gx, gy, "+", color=c, markersize=10, markeredgewidth=2)
+            title = f"{sc.name}   t = {t:5.1f} s"
+            if event is not None:
+                what = "; ".join(event.encounters[:2]) or event.status
+                title += f"\nreplan at {event.t:.0f} s: {what}" + ("" if event.agreed else "  [DISAGREEMENT]")
+            ax.set_title(title, fontsize=8)
+            fig.tight_layout()
+            canvas.draw()
+            rgba = canvas.buffer_rgba()
+            img = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(rgba), "raw", "RGBA", 0, 1)
+            frames.append(img.convert("RGB").quantize(colors=64, dither=Image.Dither.NONE))
+            if bar is not None:
+                bar.advance(task)
+    finally:
+        if bar is not None:
+            bar.stop()
+    buf = io.BytesIO()
+    frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:], duration=int(1000 / fps), loop=0)
+    write_bytes_atomic(path, buf.getvalue())
+    return len(frames)
