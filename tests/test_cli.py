@@ -105,6 +105,9 @@ def test_demo_draws_a_png_per_scenario(tmp_path):
     assert main(["demo", "--out", str(tmp_path)]) == 0
     pngs = sorted(p.name for p in tmp_path.glob("*.png"))
     assert "paper-head-on.png" in pngs and "paper-ten-vessels.png" in pngs
+    assert "paper-head-on-before.png" in pngs and "paper-crossing-sim.png" in pngs
+    assert (tmp_path / "paper-head-on.gif").read_bytes()[:6] == b"GIF89a"
+    assert (tmp_path / "paper-head-on-trace.csv").read_text().startswith("t,vessel,x_m,y_m")
     assert all((tmp_path / p).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in pngs)
 
 
@@ -185,3 +188,36 @@ def test_check_accepts_reported_holds_only(tmp_path, capsys):
     capsys.readouterr()
     assert main(["check", str(sc), str(out)]) == 1
     assert "holds" in capsys.readouterr().out
+
+
+def test_simulate_writes_trace_figure_and_animation(tmp_path, capsys):
+    import csv
+
+    from PIL import Image
+
+    scenario = str(scenario_path("paper-head-on-one-step"))
+    trace, fig, gif = tmp_path / "t.csv", tmp_path / "f.png", tmp_path / "a.gif"
+    assert main(["simulate", scenario, "-o", str(trace), "--plot", str(fig), "--animate", str(gif)]) == 0
+    rows = list(csv.DictReader(trace.open()))
+    assert {"t", "vessel", "x_m", "y_m", "heading_deg", "speed_mps", "mode", "cell"} <= set(rows[0])
+    assert {r["vessel"] for r in rows} == {"red", "blue"}
+    assert rows[0]["t"] == "0.00" and rows[0]["cell"] in ("2,3", "4,3")
+    assert fig.read_bytes()[:4] == b"\x89PNG"
+    assert Image.open(gif).n_frames > 10
+    assert "closest approach" in capsys.readouterr().out
+
+
+def test_simulate_json_summary_and_offline(tmp_path, capsys):
+    sol = tmp_path / "s.json"
+    main(["solve", CROSSING, "-o", str(sol)])
+    capsys.readouterr()
+    assert main(["simulate", CROSSING, "--solution", str(sol), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["replans"] == 0 and summary["all_arrived"] and summary["min_separation_m"] > 5
+    assert set(summary["vessels"]["red"]) >= {"time_s", "phase1_time_s", "distance_m", "phase1_distance_m"}
+
+
+@pytest.mark.parametrize("args", [["--dt", "0"], ["--dt", "5"], ["--trigger-cells", "-1"]])
+def test_simulate_bad_options_exit_2(args, capsys):
+    assert main(["simulate", CROSSING, *args]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1

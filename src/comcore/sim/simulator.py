@@ -353,7 +353,8 @@ def _view(
         start = v.goal if arrival[vid] is not None else cell
         fleet.append(Vessel(vid, start, v.goal, heading, v.meta, v.speed, v.length, v.turn_rate))
     _check_view(scenario, fleet)
-    return Scenario(scenario.name, scenario.grid, tuple(fleet), scenario.at_goal)
+    # Named for the vessel that computes it: nothing about the viewer may change the answer.
+    return Scenario(f"{scenario.name}@{me}", scenario.grid, tuple(fleet), scenario.at_goal)
 
 
 def _check_view(scenario: Scenario, fleet: list[Vessel]) -> None:
