@@ -7,11 +7,11 @@
 ('solved', [('crossing', 'red', 'blue')])
 """
 
+from comcore.api import solve
 from comcore.errors import ComcoreError, NoPathError, ScenarioError
 from comcore.io.scenario_file import load_scenario
 from comcore.model import AtGoal, Cell, Grid, Heading, Scenario, Vessel
 from comcore.model.solution import Encounter, Solution
-from comcore.planning.solver import solve
 
 __version__ = "0.1.0"
 

@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from comcore import __version__
+from comcore.api import solve
 from comcore.errors import ComcoreError, InputError, NoPathError
 from comcore.io.scenario_file import load_scenario
 from comcore.io.solution_file import (
@@ -22,7 +23,7 @@ from comcore.io.solution_file import (
     write_solution,
 )
 from comcore.model.scenario import Scenario
-from comcore.planning.solver import METHODS, solve
+from comcore.planning.solver import METHODS
 from comcore.planning.validate import validate_plan
 from comcore.report import explain_encounter, summary_lines
 
@@ -72,6 +73,27 @@ def _parser() -> argparse.ArgumentParser:
     )
     sm.add_argument("--dt", type=float, default=0.1, metavar="S", help="time step, seconds (default 0.1)")
     sm.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+    a = sub.add_parser("ais", help="make a scenario from AIS recordings (NMEA or CSV), or list their encounters")
+    a.add_argument("files", nargs="+", metavar="FILE")
+    a.add_argument("--origin", metavar="LAT,LON", help="the grid's south-west corner")
+    a.add_argument("--size", metavar="W,H", help="grid size in cells")
+    a.add_argument("--cell", type=float, metavar="METRES", help="cell size in metres")
+    a.add_argument("--at", metavar="TIME", help="ISO 8601 or Unix time (default: the last time in the data)")
+    a.add_argument(
+        "--horizon", type=float, default=900.0, metavar="SECONDS", help="dead reckoning for the goal (default 900 s)"
+    )
+    a.add_argument("--name", help="scenario name (default: the output file's stem)")
+    a.add_argument("-o", "--out", metavar="SCENARIO.yaml")
+    a.add_argument("--encounters", action="store_true", help="list vessel pairs with a close, near CPA instead")
+    a.add_argument("--dcpa", type=float, default=500.0, metavar="METRES", help="DCPA threshold (default 500 m)")
+    a.add_argument("--tcpa", type=float, default=1200.0, metavar="SECONDS", help="TCPA threshold (default 1200 s)")
+
+    x = sub.add_parser("export", help="write autopilot missions (QGC WPL / .plan), GeoJSON or CSV per vessel")
+    x.add_argument("solution", metavar="SOLUTION")
+    x.add_argument("--format", required=True, choices=("qgc-wpl", "qgc-plan", "geojson", "csv"))
+    x.add_argument("-o", "--out", required=True, metavar="DIR")
+    x.add_argument("--every-cell", action="store_true", help="a waypoint at every cell, not only at course changes")
 
     pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
     pl.add_argument("scenario", metavar="SCENARIO")
@@ -267,7 +289,90 @@ def _simulation_lines(summary: dict) -> list[str]:  # type: ignore[type-arg]
     return lines
 
 
-_COMMANDS = {"solve": _solve, "check": _check, "demo": _demo, "plot": _plot, "simulate": _simulate}
+def _pair(text: str | None, option: str, kind: type) -> tuple:  # type: ignore[type-arg]
+    if text is None:
+        raise InputError(option, None, "is required to make a scenario (or use --encounters)")
+    try:
+        a, b = (kind(v) for v in text.split(","))
+    except ValueError:
+        raise InputError(option, None, f"must be two comma-separated {kind.__name__}s, not {text!r}") from None
+    return a, b
+
+
+def _ais(args: argparse.Namespace) -> int:
+    import yaml
+
+    from comcore.io.ais import parse_time, read_reports
+    from comcore.io.ais_scenario import encounters, scenario_from_ais
+    from comcore.io.atomic import write_text_atomic
+    from comcore.io.scenario_file import scenario_to_mapping
+
+    try:
+        at = parse_time(args.at) if args.at else None
+    except ValueError as exc:
+        raise InputError("--at", None, str(exc)) from None
+    reports, skipped = read_reports(args.files)
+    if args.encounters:
+        when, found = encounters(reports, at, dcpa_m=args.dcpa, tcpa_s=args.tcpa)
+        print(f"{len(found)} encounter(s) with DCPA < {args.dcpa:g} m within {args.tcpa:g} s at {when}")
+        for e in found:
+            print(f"  {e.a} & {e.b}: range {e.range_m:.0f} m, DCPA {e.dcpa_m:.0f} m in {e.tcpa_s:.0f} s")
+        return EXIT_OK
+    lat, lon = _pair(args.origin, "--origin", float)
+    width, height = _pair(args.size, "--size", int)
+    if args.cell is None or not args.cell > 0:
+        raise InputError("--cell", None, "must be a positive number of metres")
+    if not (-85 <= lat <= 85 and -180 <= lon <= 180):
+        raise InputError("--origin", None, f"({lat}, {lon}) is not a usable position")
+    if not (0 < width <= 4096 and 0 < height <= 4096):
+        raise InputError("--size", None, "each side must be between 1 and 4096 cells")
+    if not args.out:
+        raise InputError("-o", None, "is required: where to write the scenario")
+    name = args.name or Path(args.out).stem
+    scenario, sel = scenario_from_ais(
+        reports,
+        origin=(lat, lon),
+        width=width,
+        height=height,
+        cell_size=args.cell,
+        at=at,
+        horizon_s=args.horizon,
+        name=name,
+    )
+    print(f"{len(reports)} position report(s) from {len({r.mmsi for r in reports})} vessel(s); at {sel.at}")
+    for what, n in sorted(skipped.items()):
+        print(f"  skipped {n} {what}")
+    for reason, mmsis in sorted(sel.dropped.items()):
+        print(f"  dropped {len(mmsis)}: {reason}")
+    if sel.course_from_heading:
+        print(f"  no COG for {', '.join(sel.course_from_heading)}: the heading stands in for the course")
+    if not scenario.vessels:
+        print(f"comcore: no vessel under way in the area at {sel.at}: nothing written", file=sys.stderr)
+        return EXIT_UNSOLVED
+    doc = scenario_to_mapping(scenario)
+    write_text_atomic(args.out, yaml.safe_dump(doc, sort_keys=False))
+    print(f"wrote {args.out}: {len(scenario.vessels)} vessel(s) on a {width}x{height} grid of {args.cell:g} m cells")
+    return EXIT_OK
+
+
+def _export(args: argparse.Namespace) -> int:
+    from comcore.io.missions import export_missions
+
+    solution = read_solution(args.solution)
+    written = export_missions(solution, args.out, args.format, every_cell=args.every_cell)
+    print(f"wrote {len(written)} {args.format} file(s) to {args.out}/")
+    return EXIT_OK
+
+
+_COMMANDS = {
+    "solve": _solve,
+    "check": _check,
+    "demo": _demo,
+    "plot": _plot,
+    "simulate": _simulate,
+    "ais": _ais,
+    "export": _export,
+}
 
 
 if __name__ == "__main__":  # pragma: no cover

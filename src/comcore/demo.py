@@ -6,9 +6,9 @@ from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
 
+from comcore.api import solve
 from comcore.io.scenario_file import load_scenario
 from comcore.io.solution_file import write_solution
-from comcore.planning.solver import solve
 from comcore.report import summary_lines
 
 __all__ = ["DEMO_SCENARIOS", "scenario_path", "run_demo"]
@@ -72,5 +72,28 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: boo
         save_run_figure(out_dir / f"{name}-sim.png", result)
         if animate and name == ANIMATED:
             save_animation(out_dir / f"{name}.gif", result)
-    echo(f"figures, animation, traces and solution files written to {out_dir}/")
+    failures += _geographic(out_dir, echo)
+    echo(f"figures, animation, traces, missions and solution files written to {out_dir}/")
     return failures
+
+
+GEOGRAPHIC = "lake-geo"
+
+
+def _geographic(out_dir: Path, echo: Callable[[str], None]) -> int:
+    """The lake on real coordinates, with land from a GeoJSON chart, solved and exported as missions."""
+    from comcore.io.missions import FORMATS, export_missions
+    from comcore.viz.figure import save_plan_figure
+
+    scenario = load_scenario(scenario_path(GEOGRAPHIC))
+    solution = solve(scenario)
+    echo("")
+    echo(f"The lake on real coordinates (south-west corner {scenario.origin}), land from lake-shore.geojson:")
+    for line in summary_lines(scenario, solution):
+        echo(line)
+    write_solution(solution, out_dir / f"{GEOGRAPHIC}.json")
+    save_plan_figure(out_dir / f"{GEOGRAPHIC}.png", scenario, solution)
+    for fmt in FORMATS:
+        export_missions(solution, out_dir / "missions" / fmt, fmt)
+    echo(f"missions for {len(solution.paths)} vessels in {', '.join(FORMATS)}: {out_dir / 'missions'}/")
+    return 0 if solution.solved else 1

@@ -12,6 +12,7 @@ __all__ = [
     "ScenarioError",
     "SolutionFileError",
     "NoPathError",
+    "MissingExtraError",
 ]
 
 
@@ -45,3 +46,7 @@ class NoPathError(ComcoreError):
         self.vessel_id = vessel_id
         self.reason = reason
         super().__init__(f"vessel {vessel_id!r}: {reason}")
+
+
+class MissingExtraError(ComcoreError):
+    """An optional dependency a command needs is not installed (the message says which extra)."""

@@ -31,7 +31,7 @@ from comcore.model.vessel import DEFAULT_LENGTH_M, DEFAULT_SPEED_MPS, DEFAULT_TU
 
 __all__ = ["load_scenario", "scenario_from_mapping", "scenario_to_mapping"]
 
-_TOP_KEYS = {"name", "grid", "at_goal", "vessels"}
+_TOP_KEYS = {"name", "grid", "at_goal", "vessels", "origin", "land"}
 _GRID_KEYS = {"width", "height", "cell_size", "obstacles"}
 _VESSEL_KEYS = {"id", "start", "goal", "heading", "meta", "speed", "length", "turn_rate"}
 #: (default, largest accepted) of each motion field; all must be positive.
@@ -46,7 +46,7 @@ def load_scenario(path: str | Path) -> Scenario:
     """Read and check a scenario file (``.json`` as JSON, otherwise YAML)."""
     p = Path(path)
     data = read_document(p, error=ScenarioError)
-    return scenario_from_mapping(data, str(p), default_name=p.stem)
+    return scenario_from_mapping(data, str(p), default_name=p.stem, base_dir=p.parent)
 
 
 class _Checker:
@@ -84,8 +84,13 @@ class _Checker:
         return cell
 
 
-def scenario_from_mapping(data: Any, source: str, *, default_name: str | None = None) -> Scenario:
-    """Check a parsed scenario document and build the :class:`Scenario`."""
+def scenario_from_mapping(
+    data: Any, source: str, *, default_name: str | None = None, base_dir: Path | None = None
+) -> Scenario:
+    """Check a parsed scenario document and build the :class:`Scenario`.
+
+    ``base_dir`` is where a ``land`` file named relatively is looked for (the scenario's folder).
+    """
     ck = _Checker(source)
     if data is None:
         raise ck.fail(None, "the file is empty")
@@ -96,6 +101,16 @@ def scenario_from_mapping(data: Any, source: str, *, default_name: str | None = 
     if "grid" not in top:
         raise ck.fail("grid", "missing (a mapping with width and height)")
     grid = _grid(ck, top["grid"])
+    origin = _origin(ck, top["origin"]) if "origin" in top else None
+    frame = None
+    if origin is not None:
+        from comcore.io.geo import LocalFrame
+
+        frame = LocalFrame(*origin)
+    if "land" in top:
+        if frame is None:
+            raise ck.fail("land", "needs an origin: land is given in latitude and longitude")
+        grid = _with_land(ck, top["land"], grid, frame, base_dir or Path(source).parent)
     at_goal_raw = top.get("at_goal", "leave")
     try:
         at_goal = AtGoal(at_goal_raw)
@@ -106,9 +121,46 @@ def scenario_from_mapping(data: Any, source: str, *, default_name: str | None = 
     raw_vessels = top["vessels"]
     if not isinstance(raw_vessels, list) or not raw_vessels:
         raise ck.fail("vessels", "must be a non-empty list of vessels")
-    vessels = [_vessel(ck, raw, f"vessels[{k}]", grid) for k, raw in enumerate(raw_vessels)]
+    vessels = [_vessel(ck, raw, f"vessels[{k}]", grid, frame) for k, raw in enumerate(raw_vessels)]
     _check_fleet(ck, vessels)
-    return Scenario(name=name, grid=grid, vessels=tuple(vessels), at_goal=at_goal)
+    return Scenario(name=name, grid=grid, vessels=tuple(vessels), at_goal=at_goal, origin=origin)
+
+
+def _latlon(ck: _Checker, value: Any, field: str) -> tuple[float, float]:
+    m = ck.mapping(value, field, {"lat", "lon"})
+    out = []
+    for key, limit in (("lat", 90.0), ("lon", 180.0)):
+        v = m.get(key)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or abs(v) > limit:
+            raise ck.fail(f"{field}.{key}", f"must be a number of degrees within ±{limit:g}, not {v!r}")
+        out.append(float(v))
+    return out[0], out[1]
+
+
+def _origin(ck: _Checker, value: Any) -> tuple[float, float]:
+    lat, lon = _latlon(ck, value, "origin")
+    if abs(lat) > 85:
+        raise ck.fail("origin.lat", f"{lat} is too near a pole for a local grid")
+    return lat, lon
+
+
+def _with_land(ck: _Checker, value: Any, grid: Grid, frame: Any, base: Path) -> Grid:
+    from comcore.io.land import RULES, land_cells
+
+    if isinstance(value, str):
+        spec: Mapping[str, Any] = {"file": value}
+    else:
+        spec = ck.mapping(value, "land", {"file", "cells"})
+    if not isinstance(spec.get("file"), str):
+        raise ck.fail("land.file" if not isinstance(value, str) else "land", "must name a GeoJSON file")
+    rule = spec.get("cells", "touching")
+    if rule not in RULES:
+        raise ck.fail("land.cells", f"must be one of {', '.join(RULES)}, not {rule!r}")
+    path = Path(spec["file"])
+    blocked = land_cells(
+        path if path.is_absolute() else base / path, frame, grid.width, grid.height, grid.cell_size, rule
+    )
+    return Grid(grid.width, grid.height, grid.cell_size, grid.obstacles | blocked)
 
 
 def _grid(ck: _Checker, raw: Any) -> Grid:
@@ -129,7 +181,7 @@ def _grid(ck: _Checker, raw: Any) -> Grid:
     return Grid(width, height, float(size), obstacles)
 
 
-def _vessel(ck: _Checker, raw: Any, field: str, grid: Grid) -> Vessel:
+def _vessel(ck: _Checker, raw: Any, field: str, grid: Grid, frame: Any = None) -> Vessel:
     v = ck.mapping(raw, field, _VESSEL_KEYS)
     for key in ("id", "start", "goal"):
         if key not in v:
@@ -139,7 +191,15 @@ def _vessel(ck: _Checker, raw: Any, field: str, grid: Grid) -> Vessel:
         raise ck.fail(f"{field}.id", f"must be a non-empty string or integer, not {vid!r}")
     cells = {}
     for key in ("start", "goal"):
-        cell = ck.cell(v[key], f"{field}.{key}", grid)
+        if isinstance(v[key], Mapping):
+            if frame is None:
+                raise ck.fail(f"{field}.{key}", "is given as {lat, lon}: the scenario needs an origin")
+            lat, lon = _latlon(ck, v[key], f"{field}.{key}")
+            cell = frame.cell_of(lat, lon, grid.cell_size)
+            if not grid.contains(cell):
+                raise ck.fail(f"{field}.{key}", f"({lat}, {lon}) is off the {grid.width}x{grid.height} grid")
+        else:
+            cell = ck.cell(v[key], f"{field}.{key}", grid)
         if cell in grid.obstacles:
             raise ck.fail(f"{field}.{key}", f"{list(cell)} is on land (an obstacle)")
         cells[key] = cell
@@ -201,7 +261,11 @@ def scenario_to_mapping(scenario: Scenario) -> dict[str, Any]:
             if getattr(v, key) != default:
                 d[key] = getattr(v, key)
         vessels.append(d)
-    return {"name": scenario.name, "grid": grid, "at_goal": scenario.at_goal.value, "vessels": vessels}
+    out: dict[str, Any] = {"name": scenario.name, "grid": grid, "at_goal": scenario.at_goal.value}
+    if scenario.origin is not None:
+        out["origin"] = {"lat": scenario.origin[0], "lon": scenario.origin[1]}
+    out["vessels"] = vessels
+    return out
 
 
 def _kind(value: Any) -> str:

@@ -89,6 +89,9 @@ def read_solution(path: str | Path) -> Solution:
             )
         except (KeyError, IndexError, TypeError, ValueError):
             raise SolutionFileError(src, f"encounters[{k}]", "not an encounter record") from None
+    geo = {k: doc[k] for k in ("origin", "cell_size", "cruise_mps", "paths_geo") if k in doc} or None
+    if geo is not None and not isinstance(geo.get("paths_geo"), dict):
+        raise SolutionFileError(src, "paths_geo", "must map vessel ids to lists of [lat, lon]")
     return Solution(
         scenario=str(doc.get("scenario", "")),
         status=str(doc.get("status", "")),
@@ -96,4 +99,5 @@ def read_solution(path: str | Path) -> Solution:
         initial_paths=initial,
         encounters=tuple(encounters),
         iterations=int(doc.get("iterations") or 0),
+        geo=geo,
     )

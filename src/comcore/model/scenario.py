@@ -27,6 +27,8 @@ class Scenario:
     grid: Grid
     vessels: tuple[Vessel, ...]
     at_goal: AtGoal = AtGoal.LEAVE
+    #: ``(lat, lon)`` of the grid's south-west corner (WGS84) for a geographic scenario.
+    origin: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         ordered = tuple(sorted(self.vessels, key=lambda v: v.id))

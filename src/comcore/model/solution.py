@@ -174,6 +174,9 @@ class Solution:
     nodes: tuple[Node, ...] = ()
     departures: tuple[Departure, ...] = ()
     method: str = "comcore"
+    #: For a geographic scenario: ``origin`` [lat, lon], ``cell_size``, ``cruise_mps`` per vessel
+    #: and ``paths_geo`` ([lat, lon] of each cell centre, per step). Attached by the I/O layer.
+    geo: dict[str, Any] | None = None
 
     def speed_changes(self) -> dict[str, tuple[int, ...]]:
         """Per vessel that holds a cell, the steps ``t`` with ``path[t] == path[t-1]``."""
@@ -214,6 +217,7 @@ class Solution:
             "method": self.method,
             "speed_changes": {v: list(ts) for v, ts in self.speed_changes().items()},
             "departures": [d.to_dict() for d in self.departures],
+            **(self.geo or {}),
         }
 
 

@@ -118,9 +118,58 @@ def draw_plan(
     ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
     if solution is not None and n <= 12:
         ax.legend(
-            loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, title="vessels", title_fontsize=8, frameon=False
+            loc="upper left",
+            bbox_to_anchor=(1.12 if scenario.origin is not None else 1.01, 1.0),
+            fontsize=8,
+            title="vessels",
+            title_fontsize=8,
+            frameon=False,
         )
     ax.set_title(title or _title(scenario, solution, before), fontsize=10)
+    if scenario.origin is not None:
+        geo_ticks(ax, scenario.origin, W, H)
+
+
+def geo_ticks(ax: Axes, origin: tuple[float, float], width_m: float, height_m: float) -> None:
+    """Longitude along the top and latitude along the right of a metric, north-up plot."""
+    import numpy as np
+    from pyproj.enums import TransformDirection
+
+    from comcore.io.geo import LocalFrame
+
+    frame = LocalFrame(*origin)
+    tr = frame._fwd
+    mid_lat = frame.to_latlon(width_m / 2, height_m / 2)[0]
+    mid_lon = frame.to_latlon(width_m / 2, height_m / 2)[1]
+
+    def x_to_lon(x: Any) -> Any:
+        x = np.asarray(x, dtype=float)
+        lon, _ = tr.transform(x, np.full_like(x, height_m / 2), direction=TransformDirection.INVERSE)
+        return lon
+
+    def lon_to_x(lon: Any) -> Any:
+        lon = np.asarray(lon, dtype=float)
+        x, _ = tr.transform(lon, np.full_like(lon, mid_lat))
+        return x
+
+    def y_to_lat(y: Any) -> Any:
+        y = np.asarray(y, dtype=float)
+        _, lat = tr.transform(np.full_like(y, width_m / 2), y, direction=TransformDirection.INVERSE)
+        return lat
+
+    def lat_to_y(lat: Any) -> Any:
+        lat = np.asarray(lat, dtype=float)
+        _, y = tr.transform(np.full_like(lat, mid_lon), lat)
+        return y
+
+    top = ax.secondary_xaxis("top", functions=(x_to_lon, lon_to_x))
+    right = ax.secondary_yaxis("right", functions=(y_to_lat, lat_to_y))
+    top.set_xlabel("longitude (°E)", fontsize=8)
+    right.set_ylabel("latitude (°N)", fontsize=8)
+    for axis in (top, right):
+        axis.tick_params(labelsize=6)
+    top.xaxis.set_major_formatter(lambda v, _: f"{v:.4f}")
+    right.yaxis.set_major_formatter(lambda v, _: f"{v:.4f}")
 
 
 def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **kw: Any) -> None:

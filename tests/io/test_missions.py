@@ -1,0 +1,105 @@
+"""Missions: QGC WPL loaded by pymavlink's own loader, .plan, GeoJSON and CSV, every coordinate checked."""
+
+import csv
+import json
+
+import pytest
+
+from comcore import load_scenario, solve
+from comcore.cli import main
+from comcore.demo import scenario_path
+from comcore.io.missions import waypoints
+from comcore.io.solution_file import read_solution, write_solution
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    d = tmp_path_factory.mktemp("mission")
+    sc = load_scenario(scenario_path("lake-geo"))
+    sol = solve(sc)
+    write_solution(sol, d / "lake.json")
+    return d, sc, read_solution(d / "lake.json")
+
+
+def expected(sol, vessel):
+    step = 10 / min(sol.geo["cruise_mps"].values())
+    return waypoints(sol, vessel, step_s=step)
+
+
+def test_waypoints_at_course_changes_start_and_goal(solved):
+    _, _, sol = solved
+    path = sol.paths["dolphin"]  # (1,3) (2,3) (3,3) (3,2) (4,2) (5,2) (5,3) (6,3)
+    steps = [w.step for w in expected(sol, "dolphin")]
+    assert steps[0] == 0 and steps[-1] == len(path) - 1
+    for k in steps[1:-1]:
+        a, b, c = path[k - 1], path[k], path[k + 1]
+        assert (b[0] - a[0], b[1] - a[1]) != (c[0] - b[0], c[1] - b[1])  # a turn there
+
+
+def test_qgc_wpl_loads_in_pymavlink_with_every_coordinate(solved, tmp_path):
+    from pymavlink import mavutil, mavwp
+
+    d, _, sol = solved
+    assert main(["export", str(d / "lake.json"), "--format", "qgc-wpl", "-o", str(tmp_path)]) == 0
+    for vessel in sol.paths:
+        f = tmp_path / f"{vessel}.waypoints"
+        lines = f.read_text().splitlines()
+        assert lines[0] == "QGC WPL 110" and all(len(ln.split("\t")) == 12 for ln in lines[1:])
+        loader = mavwp.MAVWPLoader()
+        n = loader.load(str(f))
+        wps = expected(sol, vessel)
+        assert n == len(wps) + 2  # home, speed, waypoints
+        home = loader.wp(0)
+        assert home.x == pytest.approx(wps[0].lat, abs=1e-8) and home.y == pytest.approx(wps[0].lon, abs=1e-8)
+        speed = loader.wp(1)
+        assert speed.command == mavutil.mavlink.MAV_CMD_DO_CHANGE_SPEED
+        assert speed.param2 == pytest.approx(sol.geo["cruise_mps"][vessel])
+        for k, w in enumerate(wps, start=2):
+            item = loader.wp(k)
+            assert item.command == mavutil.mavlink.MAV_CMD_NAV_WAYPOINT == 16 and item.frame == 3
+            assert item.x == pytest.approx(w.lat, abs=1e-8) and item.y == pytest.approx(w.lon, abs=1e-8)
+            assert item.param1 == pytest.approx(w.hold_s)
+
+
+def test_qgc_plan_geojson_and_csv(solved, tmp_path):
+    d, _, sol = solved
+    for fmt in ("qgc-plan", "geojson", "csv"):
+        assert main(["export", str(d / "lake.json"), "--format", fmt, "-o", str(tmp_path / fmt)]) == 0
+    for vessel in sol.paths:
+        wps = expected(sol, vessel)
+        plan = json.loads((tmp_path / "qgc-plan" / f"{vessel}.plan").read_text())
+        m = plan["mission"]
+        assert plan["fileType"] == "Plan" and m["firmwareType"] == 3 and m["vehicleType"] == 11
+        assert m["cruiseSpeed"] == pytest.approx(sol.geo["cruise_mps"][vessel])
+        assert [(i["params"][4], i["params"][5]) for i in m["items"]] == [(w.lat, w.lon) for w in wps]
+        gj = json.loads((tmp_path / "geojson" / f"{vessel}.geojson").read_text())
+        line = gj["features"][0]["geometry"]
+        assert line["type"] == "LineString" and line["coordinates"] == [[w.lon, w.lat] for w in wps]
+        rows = list(csv.DictReader((tmp_path / "csv" / f"{vessel}.csv").open()))
+        got = [float(r[k]) for r in rows for k in ("lat", "lon")]
+        assert got == pytest.approx([v for w in wps for v in (w.lat, w.lon)], abs=1e-8)
+
+
+def test_hold_becomes_a_waypoint_hold_time(tmp_path):
+    doc = {
+        "origin": {"lat": 23.25, "lon": 77.38},
+        "grid": {"width": 7, "height": 7},
+        "vessels": [
+            {"id": "red", "start": [0, 3], "goal": [3, 3], "heading": "E"},
+            {"id": "blue", "start": [3, 0], "goal": [3, 6], "heading": "N"},
+        ],
+    }
+    p = tmp_path / "c.json"
+    p.write_text(json.dumps(doc))
+    sol = solve(load_scenario(p))
+    assert sol.speed_changes()["red"]
+    wps = waypoints(sol, "red", step_s=10.0)
+    assert any(w.hold_s > 0 for w in wps)
+
+
+def test_export_needs_a_geographic_solution(tmp_path, capsys):
+    sol = solve(load_scenario(scenario_path("paper-head-on")))
+    write_solution(sol, tmp_path / "plain.json")
+    assert main(["export", str(tmp_path / "plain.json"), "--format", "csv", "-o", str(tmp_path / "o")]) == 2
+    assert "not a geographic solution" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
