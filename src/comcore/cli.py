@@ -95,6 +95,14 @@ def _parser() -> argparse.ArgumentParser:
     x.add_argument("-o", "--out", required=True, metavar="DIR")
     x.add_argument("--every-cell", action="store_true", help="a waypoint at every cell, not only at course changes")
 
+    cp = sub.add_parser("campaign", help="run an evaluation campaign (or: campaign report RESULTS_DIR)")
+    cp.add_argument("spec", metavar="SPEC.yaml", help="the campaign spec, or the word 'report'")
+    cp.add_argument("results", nargs="?", metavar="RESULTS_DIR", help="with 'report': the results folder")
+    cp.add_argument("-o", "--out", metavar="RESULTS_DIR", help="where results go (resumed if it holds this campaign)")
+    cp.add_argument("--executor", choices=("serial", "process", "dask"), default="process")
+    cp.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (or $DASK_SCHEDULER_ADDRESS)")
+    cp.add_argument("--workers", type=int, metavar="N", help="worker processes (default: the machine's cores)")
+
     pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
     pl.add_argument("scenario", metavar="SCENARIO")
     pl.add_argument("solution", nargs="?", metavar="SOLUTION")
@@ -364,7 +372,55 @@ def _export(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _campaign(args: argparse.Namespace) -> int:
+    if args.spec == "report":
+        from comcore.campaign.report import write_report
+
+        if not args.results:
+            raise InputError("campaign report", None, "needs the results folder: comcore campaign report RESULTS_DIR")
+        out = write_report(args.results)
+        print(f"wrote {out} (and its plots)")
+        return EXIT_OK
+    from comcore.campaign.run import run_campaign
+    from comcore.campaign.spec import load_spec
+    from comcore.io.documents import read_document
+
+    if args.results or not args.out:
+        raise InputError("campaign", None, "usage: comcore campaign SPEC.yaml -o RESULTS_DIR")
+    if args.workers is not None and not 0 < args.workers <= 1024:
+        raise InputError("--workers", None, f"must be between 1 and 1024, not {args.workers}")
+    spec = load_spec(args.spec)
+    doc = read_document(args.spec)
+    try:
+        summary = run_campaign(
+            doc,
+            spec,
+            args.out,
+            executor=args.executor,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            progress=sys.stderr.isatty(),
+        )
+    except KeyboardInterrupt:
+        print(
+            f"comcore: campaign interrupted; finished chunks are kept in {args.out}: run the same command "
+            "again to finish it",
+            file=sys.stderr,
+        )
+        return 130
+    rate = summary.rows / summary.seconds if summary.seconds > 0 else float("inf")
+    print(
+        f"{spec.name}: {summary.rows} scene(s) in {summary.chunks} chunk(s) "
+        f"({summary.already_done} already done, {summary.ran} run) in {summary.seconds:.1f} s "
+        f"with the {args.executor} executor; results in {args.out}/results.parquet and results.csv"
+    )
+    if summary.ran:
+        print(f"  throughput this run: {rate:.0f} scenes/s over the whole table")
+    return EXIT_OK
+
+
 _COMMANDS = {
+    "campaign": _campaign,
     "solve": _solve,
     "check": _check,
     "demo": _demo,

@@ -23,7 +23,7 @@ from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.vessel import Vessel
 from comcore.planning.astar import HeadingAStar
 
-__all__ = ["transit_scene", "transit_mix", "border_entries", "MIX_SIDES", "MIX_LANDS"]
+__all__ = ["transit_scene", "transit_mix", "random_scene", "harbour_scene", "border_entries", "MIX_SIDES", "MIX_LANDS"]
 
 
 def border_entries(width: int, height: int) -> list[tuple[Cell, Heading]]:
@@ -96,3 +96,100 @@ def transit_mix(count: int, seed: int, *, max_vessels: int = 50, sides: tuple[in
         cap = min(max_vessels, len(border_entries(side, side)))
         out.append(transit_scene(k, width=side, height=side, vessels=rng.randint(2, cap), land=rng.choice(MIX_LANDS)))
     return out
+
+
+def _blocked(rng: random.Random, width: int, height: int, land: float, keep: set[Cell]) -> frozenset[Cell]:
+    cells = [(x, y) for x in range(width) for y in range(height) if (x, y) not in keep]
+    return frozenset(rng.sample(cells, min(len(cells), round(land * width * height)))) if land > 0 else frozenset()
+
+
+def _plannable(grid: Grid, v: Vessel, finder: HeadingAStar) -> bool:
+    try:
+        finder.find_path(grid, v)
+    except NoPathError:
+        return False
+    return True
+
+
+def random_scene(
+    seed: int,
+    *,
+    width: int,
+    height: int,
+    vessels: int,
+    land: float = 0.0,
+    at_goal: AtGoal = AtGoal.LEAVE,
+    cell_size: float = 10.0,
+) -> Scenario:
+    """Random starts and goals anywhere on the water (distinct starts; distinct goals under ``stay``),
+    random headings: the multi-agent path finding kind of instance."""
+    rng = random.Random(f"random/{seed}/{width}x{height}/{vessels}/{land}")
+    blocked = _blocked(rng, width, height, land, set())
+    grid = Grid(width, height, cell_size, blocked)
+    water = [(x, y) for x in range(width) for y in range(height) if (x, y) not in blocked]
+    rng.shuffle(water)
+    starts = water[:vessels]
+    goals_pool = water[:]
+    rng.shuffle(goals_pool)
+    finder = HeadingAStar()
+    fleet: list[Vessel] = []
+    used: set[Cell] = set()
+    for start in starts:
+        for goal in goals_pool[:40]:
+            if goal == start or (at_goal is AtGoal.STAY and goal in used):
+                continue
+            v = Vessel(f"v{len(fleet):03d}", start, goal, Heading(rng.randrange(4)))
+            if _plannable(grid, v, finder):
+                fleet.append(v)
+                used.add(goal)
+                break
+        rng.shuffle(goals_pool)
+    return Scenario(f"random-{width}x{height}-n{vessels}-s{seed}", grid, tuple(fleet), at_goal)
+
+
+def harbour_scene(
+    seed: int,
+    *,
+    width: int,
+    height: int,
+    vessels: int,
+    land: float = 0.0,
+    at_goal: AtGoal = AtGoal.LEAVE,
+    cell_size: float = 10.0,
+) -> Scenario:
+    """A harbour approach: a breakwater across the south of the area with a two-cell mouth
+    in the middle; about half the fleet is bound in (from the open borders to berths inside),
+    the rest is leaving (from berths to the open borders)."""
+    rng = random.Random(f"harbour/{seed}/{width}x{height}/{vessels}/{land}")
+    wall_y = max(2, height // 4)
+    mouth = {width // 2 - 1, width // 2}
+    wall = {(x, wall_y) for x in range(width) if x not in mouth}
+    inside = [(x, y) for x in range(width) for y in range(wall_y)]
+    outside_entries = [e for e in border_entries(width, height) if e[0][1] > wall_y]
+    blocked = frozenset(wall) | _blocked(rng, width, height, land, set(inside) | {c for c, _ in outside_entries} | wall)
+    grid = Grid(width, height, cell_size, blocked)
+    berths = [c for c in inside if c not in blocked]
+    rng.shuffle(berths)
+    rng.shuffle(outside_entries)
+    finder = HeadingAStar()
+    fleet: list[Vessel] = []
+    starts: set[Cell] = set()
+    goals: set[Cell] = set()
+    for k in range(vessels):
+        for _ in range(20):
+            if k % 2 == 0 and outside_entries:
+                (start, heading) = outside_entries[rng.randrange(len(outside_entries))]
+                goal = berths[rng.randrange(len(berths))]
+            else:
+                start = berths[rng.randrange(len(berths))]
+                heading = Heading.N
+                goal = outside_entries[rng.randrange(len(outside_entries))][0]
+            if start in starts or start == goal or (at_goal is AtGoal.STAY and goal in goals):
+                continue
+            v = Vessel(f"v{len(fleet):03d}", start, goal, heading)
+            if _plannable(grid, v, finder):
+                fleet.append(v)
+                starts.add(start)
+                goals.add(goal)
+                break
+    return Scenario(f"harbour-{width}x{height}-n{vessels}-s{seed}", grid, tuple(fleet), at_goal)

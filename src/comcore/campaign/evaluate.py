@@ -1,0 +1,119 @@
+"""One scene in, one result row out; a chunk of scenes in, a list of rows out (what a task runs).
+
+Rows hold only plain values so they travel between processes and machines unchanged.
+Timing columns (``phase1_s``, ``phase2_s``, ``sim_s``) are the only ones that may differ
+between two runs of one spec.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from typing import Any
+
+from comcore.campaign.spec import CampaignSpec, Family, spec_from_mapping
+
+__all__ = ["COLUMNS", "TIMING_COLUMNS", "evaluate_scene", "run_chunk"]
+
+#: (name, type) of every result column, in order; types are for the Parquet schema.
+COLUMNS: tuple[tuple[str, str], ...] = (
+    ("family", "str"),
+    ("index", "int"),
+    ("seed", "int"),
+    ("traffic", "str"),
+    ("width", "int"),
+    ("height", "int"),
+    ("land", "float"),
+    ("at_goal", "str"),
+    ("vessels", "int"),
+    ("status", "str"),
+    ("reason", "str"),
+    ("iterations", "int"),
+    ("encounters", "int"),
+    ("enc_head_on", "int"),
+    ("enc_crossing", "int"),
+    ("enc_overtaking", "int"),
+    ("enc_obstruction", "int"),
+    ("departures", "int"),
+    ("waits", "int"),
+    ("steps_added", "int"),
+    ("valid", "bool"),
+    ("cq_judged", "int"),
+    ("cq_compliant", "int"),
+    ("sim_min_separation_m", "float"),
+    ("sim_min_hull_clearance_m", "float"),
+    ("sim_disagreements", "int"),
+    ("sim_all_arrived", "bool"),
+    ("phase1_s", "float"),
+    ("phase2_s", "float"),
+    ("sim_s", "float"),
+)
+TIMING_COLUMNS = ("phase1_s", "phase2_s", "sim_s")
+
+
+def evaluate_scene(family: Family, index: int, steps: tuple[str, ...]) -> dict[str, Any]:
+    """Generate, solve, and (per ``steps``) check and simulate one scene."""
+    from comcore.errors import NoPathError
+    from comcore.planning.close_quarters import judge_plan
+    from comcore.planning.solver import solve
+    from comcore.planning.validate import validate_plan
+
+    sc = family.scene(index)
+    row: dict[str, Any] = {name: None for name, _ in COLUMNS}
+    row.update(
+        family=family.name,
+        index=index,
+        seed=family.scene_seed(index),
+        traffic=family.traffic,
+        width=family.width,
+        height=family.height,
+        land=family.land,
+        at_goal=family.at_goal,
+        vessels=len(sc.vessels),
+    )
+    try:
+        sol = solve(sc)
+    except NoPathError as exc:
+        row.update(status="no-path", reason=str(exc))
+        return row
+    types = Counter(e.type for e in sol.encounters)
+    row.update(
+        status=sol.status,
+        reason=sol.unresolved[0].reason if sol.unresolved else "",
+        iterations=sol.iterations,
+        encounters=len(sol.encounters),
+        enc_head_on=types["head-on"],
+        enc_crossing=types["crossing"],
+        enc_overtaking=types["overtaking"],
+        enc_obstruction=types["obstruction"],
+        departures=len(sol.departures),
+        waits=sum(len(ts) for ts in sol.speed_changes().values()),
+        steps_added=sum(sol.steps_added().values()),
+        phase1_s=sol.timing["phase1_s"],
+        phase2_s=sol.timing["phase2_s"],
+    )
+    if "check" in steps:
+        row["valid"] = not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes())
+        judged = [e for e in judge_plan(sc, sol.paths) if e.judged]
+        row.update(cq_judged=len(judged), cq_compliant=sum(e.compliant for e in judged))
+    if "simulate" in steps and sol.solved:
+        from comcore.sim.metrics import summarise
+        from comcore.sim.simulator import simulate
+
+        t0 = time.perf_counter()
+        summary = summarise(simulate(sc, sol))
+        row.update(
+            sim_min_separation_m=summary["min_separation_m"],
+            sim_min_hull_clearance_m=summary["min_hull_clearance_m"],
+            sim_disagreements=summary["disagreements"],
+            sim_all_arrived=summary["all_arrived"],
+            sim_s=round(time.perf_counter() - t0, 6),
+        )
+    return row
+
+
+def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> list[dict[str, Any]]:
+    """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping)."""
+    spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
+    fam = spec.family(family)
+    return [evaluate_scene(fam, k, spec.steps) for k in range(start, stop)]

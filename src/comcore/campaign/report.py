@@ -1,0 +1,162 @@
+"""``comcore campaign report``: tables with confidence intervals, and plots, from a results folder."""
+
+from __future__ import annotations
+
+import io
+import math
+from collections import defaultdict
+from pathlib import Path
+from statistics import median
+from typing import Any
+
+from comcore.campaign.store import ResultStore
+from comcore.errors import InputError
+from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+
+__all__ = ["wilson", "write_report"]
+
+
+def wilson(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """The Wilson score interval of a proportion (95 % by default).
+
+    >>> [round(v, 3) for v in wilson(95, 100)]
+    [0.888, 0.978]
+    """
+    if n == 0:
+        return (math.nan, math.nan)
+    p = successes / n
+    d = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / d
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def _pct(k: int, n: int) -> str:
+    if n == 0:
+        return "—"
+    lo, hi = wilson(k, n)
+    return f"{100 * k / n:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def _rows(root: Path) -> list[dict[str, Any]]:
+    import pyarrow.parquet as pq
+
+    f = root / "results.parquet"
+    if not f.exists():
+        raise InputError(str(root), "results.parquet", "missing: run the campaign (to the end) first")
+    return pq.read_table(f).to_pylist()
+
+
+def write_report(root: str | Path) -> Path:
+    """Write ``report.md`` and its plots into the results folder; the report's path."""
+    root = Path(root)
+    spec = ResultStore.spec_of(root)
+    rows = _rows(root)
+    groups: dict[str, list[dict[str, Any]]] = defaultdict(list)
+    for r in rows:
+        groups[r["family"]].append(r)
+    lines = [
+        f"# Campaign {spec.name}",
+        "",
+        f"{len(rows)} scenes; rates with 95 % Wilson intervals.",
+        "",
+        "| family | scenes | vessels | solved | valid | close-quarters compliant | departures | "
+        "median time | p95 time | median steps added | min simulated separation |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for f in spec.families:
+        rs = groups.get(f.name, [])
+        if not rs:
+            continue
+        solved = [r for r in rs if r["status"] == "solved"]
+        checked = [r for r in solved if r["valid"] is not None]
+        judged = sum(r["cq_judged"] or 0 for r in checked)
+        comp = sum(r["cq_compliant"] or 0 for r in checked)
+        times = sorted((r["phase1_s"] or 0) + (r["phase2_s"] or 0) for r in rs)
+        sims = [r["sim_min_separation_m"] for r in rs if r["sim_min_separation_m"] is not None]
+        vs = sorted({r["vessels"] for r in rs})
+        valid = _pct(sum(bool(r["valid"]) for r in checked), len(checked)) if checked else "—"
+        lines.append(
+            f"| {f.name} | {len(rs)} | {vs[0]}–{vs[-1]} | {_pct(len(solved), len(rs))} | "
+            f"{valid} | {_pct(comp, judged)} | "
+            f"{sum(r['departures'] or 0 for r in solved)} | {1000 * median(times):.1f} ms | "
+            f"{1000 * times[min(len(times) - 1, int(0.95 * len(times)))]:.1f} ms | "
+            f"{median([r['steps_added'] or 0 for r in solved]) if solved else '—'} | "
+            f"{f'{min(sims):.2f} m' if sims else '—'} |"
+        )
+    lines += [
+        "",
+        "![solve rate and compliance against fleet size](solve-rate.png)",
+        "",
+        "![time against fleet size](time.png)",
+        "",
+    ]
+    _plots(root, rows)
+    out = root / "report.md"
+    write_text_atomic(out, "\n".join(lines) + "\n")
+    return out
+
+
+def _plots(root: Path, rows: list[dict[str, Any]]) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    by_n: dict[int, list[dict[str, Any]]] = defaultdict(list)
+    for r in rows:
+        by_n[r["vessels"]].append(r)
+    ns = sorted(by_n)
+    fig = Figure(figsize=(6, 4))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    for label, fn in (("solved", _solve_rate), ("close-quarters compliant", _compliance)):
+        pts = [(n, *fn(by_n[n])) for n in ns]
+        pts = [p for p in pts if not math.isnan(p[1])]
+        if pts:
+            ax.errorbar(
+                [p[0] for p in pts],
+                [p[1] for p in pts],
+                yerr=[[max(0.0, p[1] - p[2]) for p in pts], [max(0.0, p[3] - p[1]) for p in pts]],
+                marker="o",
+                capsize=3,
+                label=label,
+            )
+    ax.set_xlabel("vessels in the scene")
+    ax.set_ylabel("share (95 % interval)")
+    ax.set_ylim(0, 1.05)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    _save(fig, root / "solve-rate.png")
+    fig = Figure(figsize=(6, 4))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    med = [median([(r["phase1_s"] or 0) + (r["phase2_s"] or 0) for r in by_n[n]]) for n in ns]
+    ax.plot(ns, [max(m, 1e-6) for m in med], "o-", label="median solve time")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("vessels in the scene")
+    ax.set_ylabel("seconds")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    _save(fig, root / "time.png")
+
+
+def _solve_rate(rs: list[dict[str, Any]]) -> tuple[float, float, float]:
+    k = sum(r["status"] == "solved" for r in rs)
+    lo, hi = wilson(k, len(rs))
+    return k / len(rs), lo, hi
+
+
+def _compliance(rs: list[dict[str, Any]]) -> tuple[float, float, float]:
+    judged = sum(r["cq_judged"] or 0 for r in rs)
+    comp = sum(r["cq_compliant"] or 0 for r in rs)
+    if judged == 0:
+        return math.nan, math.nan, math.nan
+    lo, hi = wilson(comp, judged)
+    return comp / judged, lo, hi
+
+
+def _save(fig: Any, path: Path) -> None:
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    write_bytes_atomic(path, buf.getvalue())

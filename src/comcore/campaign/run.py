@@ -1,0 +1,174 @@
+"""Running a campaign: chunks of scenes sent to an executor, each stored as soon as it is done.
+
+Executors: ``serial`` (in this process), ``process`` (a standard-library process pool,
+the default) and ``dask`` (``dask.distributed``: a running cluster at ``scheduler`` or
+``$DASK_SCHEDULER_ADDRESS``, else a ``LocalCluster`` started and closed here). A chunk is
+about a hundred to a thousand scenes, so each task is worth its scheduling overhead. A
+pool whose worker dies is replaced and its unfinished chunks are sent again (at most
+three times); Dask re-runs a task whose worker died (``retries``). The driver writes
+every chunk file, so workers need no shared folder.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from comcore.campaign.evaluate import run_chunk
+from comcore.campaign.spec import CampaignSpec
+from comcore.campaign.store import ResultStore
+from comcore.errors import ComcoreError, MissingExtraError
+
+__all__ = ["EXECUTORS", "RunSummary", "run_campaign"]
+
+EXECUTORS = ("serial", "process", "dask")
+_POOL_RESTARTS = 3
+
+
+@dataclass
+class RunSummary:
+    chunks: int
+    already_done: int
+    ran: int
+    rows: int
+    seconds: float
+
+
+def run_campaign(
+    spec_doc: dict[str, Any],
+    spec: CampaignSpec,
+    out_dir: str | Path,
+    *,
+    executor: str = "process",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = True,
+) -> RunSummary:
+    import time
+
+    store = ResultStore(out_dir)
+    store.open(spec_doc)
+    chunks = spec.chunks()
+    todo = [c for c in chunks if not store.done(c[0], c[1])]
+    t0 = time.perf_counter()
+    bar, advance = _progress(progress, len(chunks), len(chunks) - len(todo), spec.name)
+    try:
+
+        def store_chunk(chunk: tuple[str, int, int], rows: list[dict[str, Any]]) -> None:
+            store.write_chunk(chunk[0], chunk[1], rows)
+            advance()
+
+        if executor == "serial":
+            for c in todo:
+                store_chunk(c, run_chunk(spec_doc, *c))
+        elif executor == "process":
+            _run_pool(spec_doc, todo, workers, store_chunk)
+        elif executor == "dask":
+            _run_dask(spec_doc, todo, workers, scheduler, store_chunk)
+        else:
+            raise ValueError(f"executor must be one of {EXECUTORS}")
+    finally:
+        if bar is not None:
+            bar.stop()
+    rows = store.finalise(spec)
+    return RunSummary(len(chunks), len(chunks) - len(todo), len(todo), rows, time.perf_counter() - t0)
+
+
+def _progress(enabled: bool, total: int, done: int, name: str) -> tuple[Any, Callable[[], None]]:
+    if not enabled:
+        return None, lambda: None
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    bar = Progress(
+        TextColumn(f"campaign {name}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("chunks"),
+        TimeRemainingColumn(),
+        console=Console(stderr=True),
+        transient=True,
+    )
+    bar.start()
+    task = bar.add_task("chunks", total=total, completed=done)
+    return bar, lambda: bar.advance(task)
+
+
+def _run_pool(
+    spec_doc: dict[str, Any],
+    todo: list[tuple[str, int, int]],
+    workers: int | None,
+    store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
+) -> None:
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    remaining = list(todo)
+    for _attempt in range(_POOL_RESTARTS + 1):
+        if not remaining:
+            return
+        pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+        futures = {pool.submit(run_chunk, spec_doc, *c): c for c in remaining}
+        broken = False
+        try:
+            pending = set(futures)
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    try:
+                        rows = fut.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        continue  # its chunk stays in `remaining` and goes to the next pool
+                    store_chunk(futures[fut], rows)
+                    remaining.remove(futures[fut])
+        except BaseException:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown(wait=True, cancel_futures=True)
+        if broken and remaining:
+            print(
+                f"comcore: a worker died; sending its {len(remaining)} unfinished chunk(s) to a new pool",
+                file=sys.stderr,
+            )
+    if remaining:
+        raise ComcoreError(f"workers kept dying: {len(remaining)} chunk(s) not done; run the campaign again")
+
+
+def _run_dask(
+    spec_doc: dict[str, Any],
+    todo: list[tuple[str, int, int]],
+    workers: int | None,
+    scheduler: str | None,
+    store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
+) -> None:
+    try:
+        from dask.distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise MissingExtraError("the dask executor needs dask.distributed: pip install 'comcore[dask]'") from None
+    address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
+    cluster = None
+    if address:
+        client = Client(address, timeout="30s")
+    else:
+        cluster = LocalCluster(
+            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None
+        )
+        client = Client(cluster)
+    try:
+        futures = {}
+        for c in todo:
+            fut = client.submit(
+                run_chunk, spec_doc, *c, pure=False, retries=3, key=f"comcore-{c[0]}-{c[1]}-{os.getpid()}"
+            )
+            futures[fut] = c
+        for fut in as_completed(list(futures)):
+            store_chunk(futures[fut], fut.result())
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,254 @@
+"""Campaigns: the spec, the three executors giving the same rows (Dask on a real local cluster),
+kill and resume, a dying worker, and the report."""
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+import yaml
+
+from comcore.campaign.evaluate import TIMING_COLUMNS
+from comcore.campaign.spec import spec_from_mapping
+from comcore.cli import main
+from comcore.errors import InputError
+
+SPEC = {
+    "name": "smoke",
+    "families": [
+        {
+            "name": "transit-10",
+            "count": 24,
+            "grid": {"width": 10, "height": 10, "cell_size": 10},
+            "vessels": 6,
+            "traffic": "transit",
+            "land": 0.05,
+            "seed": 1,
+        },
+        {
+            "name": "harbour-9",
+            "count": 10,
+            "grid": {"width": 9, "height": 9},
+            "vessels": [2, 5],
+            "traffic": "harbour",
+            "seed": 2,
+        },
+        {
+            "name": "random-8",
+            "count": 10,
+            "grid": {"width": 8, "height": 8},
+            "vessels": 4,
+            "traffic": "random",
+            "at_goal": "stay",
+            "seed": 3,
+        },
+    ],
+    "steps": ["solve", "check", "simulate"],
+    "chunk_size": 8,
+}
+
+
+def write_spec(tmp_path, doc=SPEC, name="spec.yaml"):
+    p = tmp_path / name
+    p.write_text(yaml.safe_dump(doc))
+    return p
+
+
+def rows(folder):
+    table = pq.read_table(Path(folder) / "results.parquet").to_pylist()
+    return [{k: v for k, v in r.items() if k not in TIMING_COLUMNS} for r in table]
+
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    d = tmp_path_factory.mktemp("serial")
+    spec = write_spec(d)
+    assert main(["campaign", str(spec), "-o", str(d / "out"), "--executor", "serial"]) == 0
+    return spec, d / "out"
+
+
+def test_spec_is_checked():
+    spec_from_mapping(SPEC, "ok.yaml")
+    bad = dict(SPEC, families=[dict(SPEC["families"][0], traffic="ferry")])
+    with pytest.raises(InputError, match="traffic"):
+        spec_from_mapping(bad, "bad.yaml")
+    with pytest.raises(InputError, match="unknown key 'colour'"):
+        spec_from_mapping(dict(SPEC, colour=1), "bad.yaml")
+    with pytest.raises(InputError, match="steps"):
+        spec_from_mapping(dict(SPEC, steps=["solve", "fly"]), "bad.yaml")
+
+
+def test_results_have_one_row_per_scene(serial):
+    _, out = serial
+    table = rows(out)
+    assert len(table) == 44
+    assert [(r["family"], r["index"]) for r in table] == sorted(
+        {(r["family"], r["index"]) for r in table},
+        key=lambda k: (["transit-10", "harbour-9", "random-8"].index(k[0]), k[1]),
+    )
+    assert {"family", "seed", "status"} <= set(table[0])
+    assert all(r["status"] == "solved" and r["valid"] for r in table)
+    assert all(r["sim_min_separation_m"] is not None for r in table)
+    csv_lines = (out / "results.csv").read_text().splitlines()
+    assert len(csv_lines) == 45 and csv_lines[0].startswith('"family","index","seed"')
+
+
+def test_process_executor_gives_the_same_rows(serial, tmp_path):
+    spec, out = serial
+    assert main(["campaign", str(spec), "-o", str(tmp_path / "p"), "--executor", "process", "--workers", "2"]) == 0
+    assert rows(tmp_path / "p") == rows(out)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_dask_on_a_real_local_cluster_gives_the_same_rows(serial, tmp_path):
+    spec, out = serial
+    port = free_port()
+    dask = str(Path(sys.executable).with_name("dask"))
+    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
+    sched = subprocess.Popen(
+        [dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env=env,
+    )
+    workers = [
+        subprocess.Popen(
+            [dask, "worker", f"tcp://127.0.0.1:{port}", "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            env=env,
+        )
+        for _ in range(2)
+    ]
+    try:
+        from dask.distributed import Client
+
+        deadline = time.time() + 60
+        while True:  # wait for both workers to join
+            try:
+                with Client(f"tcp://127.0.0.1:{port}", timeout="5s") as c:
+                    if len(c.scheduler_info()["workers"]) >= 2:
+                        break
+            except OSError:
+                pass
+            assert time.time() < deadline, "the local Dask cluster did not come up"
+            time.sleep(0.5)
+        assert (
+            main(
+                [
+                    "campaign",
+                    str(spec),
+                    "-o",
+                    str(tmp_path / "d"),
+                    "--executor",
+                    "dask",
+                    "--scheduler",
+                    f"tcp://127.0.0.1:{port}",
+                ]
+            )
+            == 0
+        )
+        assert rows(tmp_path / "d") == rows(out)
+    finally:
+        for p in (*workers, sched):
+            p.terminate()
+        for p in (*workers, sched):
+            p.wait(timeout=30)
+
+
+def slow_spec(tmp_path):
+    doc = {
+        "name": "slow",
+        "families": [
+            {
+                "name": "t",
+                "count": 12,
+                "grid": {"width": 12, "height": 12},
+                "vessels": 8,
+                "traffic": "transit",
+                "seed": 5,
+            }
+        ],
+        "steps": ["solve", "check", "simulate"],
+        "chunk_size": 2,
+    }
+    return write_spec(tmp_path, doc, "slow.yaml")
+
+
+def run_cli(*args):
+    return subprocess.Popen(
+        [sys.executable, "-m", "comcore.cli", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+
+
+def wait_for_chunks(folder, n, proc, timeout=120):
+    deadline = time.time() + timeout
+    while len(list((folder / "chunks").glob("*.parquet"))) < n:
+        assert proc.poll() is None, proc.communicate()
+        assert time.time() < deadline
+        time.sleep(0.05)
+
+
+def test_killed_run_resumes_running_only_what_is_missing(tmp_path):
+    spec = slow_spec(tmp_path)
+    out = tmp_path / "r"
+    proc = run_cli("campaign", str(spec), "-o", str(out), "--executor", "serial")
+    wait_for_chunks(out, 2, proc)
+    proc.kill()
+    proc.wait()
+    done = sorted(p.name for p in (out / "chunks").glob("*.parquet"))
+    assert 2 <= len(done) < 6 and not (out / "results.parquet").exists()
+    before = {p: (out / "chunks" / p).stat().st_mtime_ns for p in done}
+    assert main(["campaign", str(spec), "-o", str(out), "--executor", "serial"]) == 0
+    assert {p: (out / "chunks" / p).stat().st_mtime_ns for p in done} == before  # not run again
+    assert main(["campaign", str(spec), "-o", str(tmp_path / "ref"), "--executor", "serial"]) == 0
+    assert rows(out) == rows(tmp_path / "ref")
+
+
+def children(pid):
+    out = []
+    for task in Path(f"/proc/{pid}/task").iterdir():
+        out += [int(c) for c in (task / "children").read_text().split()]
+    return out
+
+
+def test_a_worker_that_dies_mid_chunk_has_its_chunk_redone(tmp_path):
+    spec = slow_spec(tmp_path)
+    out = tmp_path / "w"
+    proc = run_cli("campaign", str(spec), "-o", str(out), "--executor", "process", "--workers", "2")
+    wait_for_chunks(out, 1, proc)
+    # Pool workers are forks of the campaign process (same command line), not the resource tracker.
+    victims = [c for c in children(proc.pid) if "comcore.cli" in Path(f"/proc/{c}/cmdline").read_text()]
+    assert victims
+    os.kill(victims[0], signal.SIGKILL)
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 0, stderr
+    assert "a worker died" in stderr
+    assert main(["campaign", str(spec), "-o", str(tmp_path / "ref"), "--executor", "serial"]) == 0
+    assert rows(out) == rows(tmp_path / "ref")
+
+
+def test_a_folder_of_another_campaign_is_refused(serial, tmp_path, capsys):
+    _, out = serial
+    other = write_spec(tmp_path, dict(SPEC, name="other"), "other.yaml")
+    assert main(["campaign", str(other), "-o", str(out)]) == 2
+    assert "another campaign" in capsys.readouterr().err
+
+
+def test_report(serial):
+    _, out = serial
+    assert main(["campaign", "report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "| transit-10 | 24 |" in text and "%" in text and "[" in text
+    for png in ("solve-rate.png", "time.png"):
+        assert (out / png).read_bytes()[:4] == b"\x89PNG"
