@@ -221,3 +221,16 @@ def test_simulate_json_summary_and_offline(tmp_path, capsys):
 def test_simulate_bad_options_exit_2(args, capsys):
     assert main(["simulate", CROSSING, *args]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1
+
+
+def test_demo_works_without_dask_or_pyarrow(tmp_path):
+    code = (
+        "import sys\n"
+        "for m in ('dask', 'distributed', 'pyarrow'):\n"
+        "    sys.modules[m] = None  # as if not installed: importing them fails\n"
+        "from comcore.cli import main\n"
+        f"sys.exit(main(['demo', '--out', {str(tmp_path)!r}]))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "paper-head-on.png").exists()

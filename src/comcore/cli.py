@@ -368,7 +368,7 @@ def _export(args: argparse.Namespace) -> int:
 
     solution = read_solution(args.solution)
     written = export_missions(solution, args.out, args.format, every_cell=args.every_cell)
-    print(f"wrote {len(written)} {args.format} file(s) to {args.out}/")
+    print(f"wrote {len(written)} {args.format} file(s) to {Path(args.out)}/")
     return EXIT_OK
 
 
