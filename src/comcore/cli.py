@@ -103,6 +103,12 @@ def _parser() -> argparse.ArgumentParser:
     cp.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler (or $DASK_SCHEDULER_ADDRESS)")
     cp.add_argument("--workers", type=int, metavar="N", help="worker processes (default: the machine's cores)")
 
+    b = sub.add_parser("bench", help="benchmark: scaling, the MAPF peers (pymapf), the MovingAI instances")
+    b.add_argument("--quick", action="store_true", help="a run of about a minute")
+    b.add_argument("-o", "--out", default="comcore-bench", metavar="DIR", help="default ./comcore-bench")
+    b.add_argument("--no-peers", action="store_true", help="leave out the pymapf peers")
+    b.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="per solver and instance (default 60)")
+
     pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
     pl.add_argument("scenario", metavar="SCENARIO")
     pl.add_argument("solution", nargs="?", metavar="SOLUTION")
@@ -419,7 +425,18 @@ def _campaign(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from comcore.bench.run import run_bench
+
+    if not 0 < args.time_limit <= 3600:
+        raise InputError("--time-limit", None, f"must be above 0 and at most 3600 seconds, not {args.time_limit}")
+    run_bench(args.out, quick=args.quick, peers=not args.no_peers, time_limit=args.time_limit)
+    print(f"wrote {Path(args.out)}/bench.csv, bench.md and bench.png")
+    return EXIT_OK
+
+
 _COMMANDS = {
+    "bench": _bench,
     "campaign": _campaign,
     "solve": _solve,
     "check": _check,

@@ -27,7 +27,7 @@ what ``comcore check --colregs`` reports.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 
 from comcore.model.conflict import Path
@@ -44,6 +44,7 @@ __all__ = [
     "entry_code",
     "step_violations",
     "judge_plan",
+    "sweep",
     "tracks_for",
 ]
 
@@ -146,10 +147,24 @@ def tracks_for(scenario: Scenario, paths: Mapping[str, Path]) -> dict[str, Track
 def judge_plan(scenario: Scenario, paths: Mapping[str, Path]) -> list[Episode]:
     """Every close-quarters episode of the plan, judged; in order of start, then ids."""
     tracks = tracks_for(scenario, paths)
+    done: list[Episode] = []
+    for _, closed, _ in sweep(tracks):
+        done.extend(closed)
+    done.sort(key=lambda e: (e.start, e.a, e.b))
+    return done
+
+
+def sweep(
+    tracks: Mapping[str, Track],
+) -> Iterator[tuple[int, list[Episode], list[tuple[Episode, str, str]]]]:
+    """Walk the plan step by step: at each step ``t``, the episodes that closed before it (all
+    of them, at the end, with ``t = -1``) and the breaches found at ``t`` in pair order.
+
+    Lazy, so that a caller that needs only the earliest breach stops early.
+    """
     ids = sorted(tracks)
     horizon = max((tr.end for tr in tracks.values()), default=0) + 1
     open_: dict[tuple[str, str], tuple[Episode, int]] = {}
-    done: list[Episode] = []
     for t in range(horizon + 1):
         here: dict[Cell, str] = {}
         for v in ids:
@@ -163,8 +178,8 @@ def judge_plan(scenario: Scenario, paths: Mapping[str, Path]) -> list[Episode]:
                     w = here.get((c[0] + dx, c[1] + dy))
                     if w is not None and v < w:
                         near.add((v, w))
-        for pair in sorted(set(open_) - near):
-            done.append(open_.pop(pair)[0])
+        closed = [open_.pop(pair)[0] for pair in sorted(set(open_) - near)]
+        found: list[tuple[Episode, str, str]] = []
         for a, b in sorted(near):
             ta, tb = tracks[a], tracks[b]
             entry = (a, b) not in open_
@@ -180,9 +195,9 @@ def judge_plan(scenario: Scenario, paths: Mapping[str, Path]) -> list[Episode]:
             prev = (None, None) if entry else (ta.cell(t - 1), tb.cell(t - 1))
             for rule, what in step_violations(code, ha0, hb0, prev[0], ta.cell(t), prev[1], tb.cell(t)):  # type: ignore[arg-type]
                 ep.breaches.append((t, rule, what))
-    done.extend(ep for ep, _ in open_.values())
-    done.sort(key=lambda e: (e.start, e.a, e.b))
-    return done
+                found.append((ep, rule, what))
+        yield t, closed, found
+    yield -1, [ep for ep, _ in open_.values()], []
 
 
 def _new_episode(a: str, b: str, t: int, code: int) -> Episode:

@@ -21,7 +21,8 @@ from comcore.planning.close_quarters import (
     HEAD_ON,
     Episode,
     entry_code,
-    judge_plan,
+    sweep,
+    tracks_for,
 )
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.tracks import Track
@@ -66,22 +67,32 @@ class Situation:
     rules: tuple[str, ...]
 
 
-def earliest_problem(scenario: Scenario, paths: Mapping[str, Path], certified: Set[str]) -> Problem | None:
-    """The first problem in time among pairs with at least one uncertified vessel."""
+def earliest_problem(
+    scenario: Scenario,
+    paths: Mapping[str, Path],
+    certified: Set[str],
+    tracks: Mapping[str, Track] | None = None,
+) -> Problem | None:
+    """The first problem in time among pairs with at least one uncertified vessel.
+
+    The close-quarters sweep stops at the first step with an eligible breach, and never goes
+    past the earliest conflict (at one step a vertex conflict comes first, a swap after).
+    """
     best: Problem | None = None
     for c in iter_conflicts(paths, scenario.at_goal):
         if not (c.vessels[0] in certified and c.vessels[1] in certified):
             best = Problem((c.key[0], 0, *c.vessels), c.time, c.cell, c.vessels, c.kind.value, conflict=c)
             break
-    for ep in judge_plan(scenario, paths):
-        if ep.a in certified and ep.b in certified:
-            continue
-        for t, rule, what in ep.breaches:
-            key = (2 * t, 1, ep.a, ep.b)
-            if best is None or key < best.key:
-                cell = paths[ep.a][min(t, len(paths[ep.a]) - 1)]
-                best = Problem(key, t, cell, (ep.a, ep.b), "close-quarters", episode=ep, rule=rule, what=what)
+    for t, _, found in sweep(tracks if tracks is not None else tracks_for(scenario, paths)):
+        if t < 0 or (best is not None and (2 * t, 1) > best.key[:2]):
             break
+        eligible = [(ep, rule, what) for ep, rule, what in found if not (ep.a in certified and ep.b in certified)]
+        if eligible:
+            ep, rule, what = min(eligible, key=lambda f: (f[0].a, f[0].b))
+            cell = paths[ep.a][min(t, len(paths[ep.a]) - 1)]
+            return Problem(
+                (2 * t, 1, ep.a, ep.b), t, cell, (ep.a, ep.b), "close-quarters", episode=ep, rule=rule, what=what
+            )
     return best
 
 

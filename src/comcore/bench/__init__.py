@@ -1,0 +1,1 @@
+"""``comcore bench``: scaling, the multi-agent path finding peers, and the standard instances."""

@@ -1,0 +1,315 @@
+"""Running the benchmark: every instance in a child process with a time limit, then a table and a plot.
+
+Suites:
+
+- **scaling** — transit traffic (``comcore.traffic.transit_scene``) with and without 10 %
+  land: fleets of 2, 10, 50, 100, 200, 500, 1000 vessels on grids of 7, 32, 64, 128, 256
+  cells a side, where the borders hold the fleet;
+- **peers** — random distinct starts and goals on an empty grid, ``at_goal: stay`` (the
+  multi-agent path finding setting), comcore and pymapf's ``lacam``, ``pibt``, ``cbs``,
+  ``wcbs`` side by side on identical instances in the same run;
+- **movingai** — the standard MovingAI maps and scenarios, first k agents, ``stay``.
+
+Each run happens in a forked child (so a slow instance is stopped at the time limit and
+memory is measured in isolation): the wall time of ``solve``, its phase-1 and phase-2
+times, and the peak of Python allocations (tracemalloc, in a second, traced run when
+the first took under 10 s).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import multiprocessing as mp
+import time
+import tracemalloc
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+from comcore.model.scenario import AtGoal, Scenario
+
+__all__ = ["Instance", "instances", "run_bench"]
+
+FLEETS = (2, 10, 50, 100, 200, 500, 1000)
+SIDES = (7, 32, 64, 128, 256)
+COLUMNS = (
+    "suite",
+    "instance",
+    "solver",
+    "vessels",
+    "side",
+    "land",
+    "solved",
+    "total_s",
+    "phase1_s",
+    "phase2_s",
+    "iterations",
+    "steps_added",
+    "path_cells",
+    "peak_mb",
+    "conflict_free",
+    "motion_valid",
+    "note",
+)
+
+
+@dataclass(frozen=True)
+class Instance:
+    suite: str
+    name: str
+    make: Callable[[], Scenario]
+    vessels: int
+    side: int
+    land: float
+    peers: bool = False
+
+
+def _transit(seed: int, side: int, n: int, land: float) -> Callable[[], Scenario]:
+    def make() -> Scenario:
+        from comcore.traffic import transit_scene
+
+        return transit_scene(seed, width=side, height=side, vessels=n, land=land)
+
+    return make
+
+
+def _random_stay(seed: int, side: int, n: int) -> Callable[[], Scenario]:
+    def make() -> Scenario:
+        import random
+
+        from comcore.model.grid import Grid
+        from comcore.model.vessel import Vessel
+
+        rng = random.Random(f"bench/{seed}/{side}/{n}")
+        cells = [(x, y) for x in range(side) for y in range(side)]
+        starts, goals = rng.sample(cells, n), rng.sample(cells, n)
+        fleet = tuple(Vessel(f"a{k:04d}", s, g) for k, (s, g) in enumerate(zip(starts, goals, strict=True)))
+        return Scenario(f"random-{side}-n{n}", Grid(side, side), fleet, AtGoal.STAY)
+
+    return make
+
+
+def _movingai(map_name: str, scen: str, k: int) -> Callable[[], Scenario]:
+    def make() -> Scenario:
+        from comcore.bench.movingai import movingai_scenario
+
+        return movingai_scenario(map_name, scen, k)
+
+    return make
+
+
+def instances(quick: bool) -> Iterator[Instance]:
+    from comcore.traffic import border_entries
+
+    sides = (7, 32, 64) if quick else SIDES
+    fleets = (2, 10, 50, 100, 200) if quick else FLEETS
+    for side in sides:
+        for n in fleets:
+            if n > len(border_entries(side, side)):
+                continue
+            for land in (0.0,) if quick and side > 32 else (0.0, 0.1):
+                yield Instance(
+                    "scaling", f"transit-{side}-n{n}-l{int(100 * land)}", _transit(1, side, n, land), n, side, land
+                )
+    for n in (10, 50, 100) if quick else (10, 25, 50, 100):
+        yield Instance("peers", f"random-32-n{n}-stay", _random_stay(1, 32, n), n, 32, 0.0, peers=True)
+    maps = (("random-32-32-10.map", "random-32-32-10-random-1.scen"),)
+    if not quick:
+        maps += (("random-32-32-20.map", "random-32-32-20-random-1.scen"),)
+    for map_name, scen in maps:
+        for k in (10, 20) if quick else (10, 20, 40, 80):
+            yield Instance("movingai", f"{Path(map_name).stem}-k{k}", _movingai(map_name, scen, k), k, 32, 0.0)
+
+
+def _ours(inst: Instance, queue: Any) -> None:
+    from comcore.errors import NoPathError
+    from comcore.planning.solver import solve
+    from comcore.planning.validate import validate_plan
+
+    sc = inst.make()
+    try:
+        t0 = time.perf_counter()
+        sol = solve(sc)
+        total = time.perf_counter() - t0
+    except NoPathError as exc:
+        queue.put({"solved": False, "note": f"no path: {exc}"})
+        return
+    row: dict[str, Any] = {
+        "solved": sol.solved,
+        "total_s": total,
+        "phase1_s": sol.timing["phase1_s"],
+        "phase2_s": sol.timing["phase2_s"],
+        "iterations": sol.iterations,
+        "steps_added": sum(sol.steps_added().values()),
+        "path_cells": sum(len(p) for p in sol.paths.values()),
+        "conflict_free": sol.solved and not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()),
+        "motion_valid": sol.solved,
+        "note": "" if sol.solved else sol.unresolved[0].reason,
+    }
+    queue.put(row)  # the timing is safe even if the traced run below is stopped
+    if total < 10.0:
+        tracemalloc.start()
+        solve(sc)
+        row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
+        tracemalloc.stop()
+        queue.put(row)
+
+
+def _peer(name: str, inst: Instance, limit: float, queue: Any) -> None:
+    from comcore.bench.peers import run_peer
+
+    queue.put(run_peer(name, inst.make(), limit))
+
+
+def _in_child(target: Callable[..., None], args: tuple[Any, ...], limit: float) -> dict[str, Any]:
+    """Run ``target`` in a forked child; its first message within ``limit`` seconds is the result, and
+    a second one (the same row with ``peak_mb``) is waited for a little longer."""
+    import queue as queues
+
+    ctx = mp.get_context("fork")
+    q = ctx.Queue()
+    proc = ctx.Process(target=target, args=(*args, q), daemon=True)
+    proc.start()
+    result: dict[str, Any] | None = None
+    try:
+        result = q.get(timeout=limit)
+        if "peak_mb" not in result and "total_s" in result:
+            result = q.get(timeout=min(60.0, 3 * limit))
+    except queues.Empty:
+        pass
+    finally:
+        proc.kill()
+        proc.join()
+    if result is None:
+        return {"solved": False, "total_s": None, "note": f"stopped at the {limit:g} s limit"}
+    return result
+
+
+def run_bench(
+    out_dir: str | Path,
+    *,
+    quick: bool = False,
+    peers: bool = True,
+    time_limit: float = 60.0,
+    echo: Callable[[str], None] = print,
+) -> list[dict[str, Any]]:
+    """Run every instance (comcore, and the peers where the suite has them); write CSV, markdown, plot."""
+    out = Path(out_dir)
+    rows: list[dict[str, Any]] = []
+    peer_names: tuple[str, ...] = ()
+    if peers:
+        try:
+            import pymapf  # noqa: F401
+
+            from comcore.bench.peers import PEERS
+
+            peer_names = PEERS
+        except ImportError:
+            echo("pymapf is not installed (pip install 'comcore[bench]'): the peers are left out")
+    for inst in instances(quick):
+        base = {
+            "suite": inst.suite,
+            "instance": inst.name,
+            "vessels": inst.vessels,
+            "side": inst.side,
+            "land": inst.land,
+        }
+        result = _in_child(_ours, (inst,), time_limit)
+        rows.append({**base, "solver": "comcore", **result})
+        echo(_line(rows[-1]))
+        if inst.peers:
+            for name in peer_names:
+                if name in ("cbs", "wcbs") and inst.vessels > 50:
+                    rows.append({**base, "solver": name, "solved": False, "note": "not run: CBS beyond 50 agents"})
+                    continue
+                rows.append({**base, "solver": name, **_in_child(_peer, (name, inst, time_limit), time_limit)})
+                echo(_line(rows[-1]))
+    _write(out, rows)
+    return rows
+
+
+def _line(r: dict[str, Any]) -> str:
+    t = r.get("total_s")
+    return (
+        f"  {r['suite']:<9} {r['instance']:<28} {r['solver']:<8} "
+        f"{'solved' if r.get('solved') else 'FAILED'} {'' if t is None else f'{t * 1000:9.1f} ms'} {r.get('note', '')}"
+    )
+
+
+def _write(out: Path, rows: list[dict[str, Any]]) -> None:
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: _fmt(r.get(k)) for k in COLUMNS})
+    write_text_atomic(out / "bench.csv", buf.getvalue())
+    write_text_atomic(out / "bench.md", _markdown(rows))
+    _plot(out / "bench.png", rows)
+
+
+def _fmt(v: Any) -> Any:
+    return f"{v:.6f}" if isinstance(v, float) else ("" if v is None else v)
+
+
+def _ms(v: Any) -> str:
+    return "—" if v is None else f"{1000 * v:.1f}"
+
+
+def _markdown(rows: list[dict[str, Any]]) -> str:
+    lines = [
+        "# comcore bench",
+        "",
+        "Times in milliseconds on this machine. The peers (pymapf) solve a **relaxed** problem: their",
+        "vessels may wait anywhere, reverse, and have no heading, and their plans know nothing of COLREGs.",
+        "Every peer plan is checked by comcore's validator: *conflict-free* is safety (no shared cell, no",
+        "swap); *motion-valid* also requires comcore's motion rule (no reversal, holds reported).",
+        "",
+        "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
+        " path cells | peak MB | conflict-free | motion-valid | note |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        peak = r.get("peak_mb")
+        lines.append(
+            f"| {r['suite']} | {r['instance']} | {r['solver']} | {r['vessels']} | {'yes' if r.get('solved') else 'no'} "
+            f"| {_ms(r.get('total_s'))} | {_ms(r.get('phase1_s'))} | {_ms(r.get('phase2_s'))} "
+            f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {r.get('path_cells', '—')} "
+            f"| {'—' if peak is None else f'{peak:.1f}'} | {_yn(r.get('conflict_free'))} "
+            f"| {_yn(r.get('motion_valid'))} "
+            f"| {r.get('note', '')} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _yn(v: Any) -> str:
+    return "—" if v is None else ("yes" if v else "no")
+
+
+def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(7, 4.5))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    series: dict[str, list[tuple[int, float]]] = {}
+    for r in rows:
+        if r.get("solved") and r.get("total_s"):
+            key = f"{r['solver']} ({r['suite']}{', ' + str(r['side']) if r['suite'] == 'scaling' else ''})"
+            series.setdefault(key, []).append((r["vessels"], max(r["total_s"], 1e-5)))
+    for key, pts in sorted(series.items()):
+        pts = sorted(pts)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=key, markersize=4)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("vessels")
+    ax.set_ylabel("time to solve (s)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=120)
+    write_bytes_atomic(path, buf.getvalue())
