@@ -37,9 +37,11 @@ from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolve
 from comcore.model.vessel import Vessel
 from comcore.planning.close_quarters import judge_plan, tracks_for
 from comcore.planning.conflicts import earliest_conflict
+from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem, Situation, conflict_situation, earliest_problem, episode_situation
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
+from comcore.planning.tracks import Track
 
 __all__ = ["Outcome", "repair"]
 
@@ -65,26 +67,28 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
     shared = _shared_goal(scenario, paths)
     if shared is not None:
         return Outcome(paths, nodes, encounters, [shared], [])
+    headings = {v.id: v.heading for v in scenario.vessels}
+    index = FleetIndex(scenario.at_goal, headings, paths)  # kept in step with `paths` by _record
     splices_used = 0
     prioritised_done = False
     bound = max_iterations + len(vessels) + 2
     while len(nodes) < bound:
-        problem = earliest_problem(scenario, paths, certified)
+        problem = earliest_problem(scenario, paths, certified, index.tracks)
         if problem is None:
             break
         local = None
         if splices_used < max_iterations and not (set(problem.vessels) & certified):
-            local = _paper_manoeuvre(scenario, vessels, paths, problem, certified)
+            local = _paper_manoeuvre(scenario, vessels, paths, problem, certified, index)
         if local is not None:
             splices_used += 1
-            _record(nodes, encounters, problem, local.encounter, local.splices, paths)
+            _record(nodes, encounters, problem, local.encounter, local.splices, paths, index)
             continue
-        replanned = _replan_one(scenario, vessels, paths, problem, certified)
+        replanned = _replan_one(scenario, vessels, paths, problem, certified, index)
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
             splice = Splice(vid, 0, paths[vid], new_path)
-            _record(nodes, encounters, problem, encounter, (splice,), paths)
+            _record(nodes, encounters, problem, encounter, (splice,), paths, index)
             continue
         if prioritised_done:
             return _give_up(
@@ -99,10 +103,10 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
         situation = _situation(scenario, paths, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
-        _record(nodes, encounters, problem, encounter, splices, paths)
+        _record(nodes, encounters, problem, encounter, splices, paths, index)
         certified = set(vessels)
     else:
-        problem = earliest_problem(scenario, paths, certified)
+        problem = earliest_problem(scenario, paths, certified, index.tracks)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
     nodes.append(Node(len(nodes)))
@@ -126,11 +130,12 @@ def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | 
     return None
 
 
-def _record(nodes, encounters, problem, encounter, splices, paths) -> None:  # type: ignore[no-untyped-def]
+def _record(nodes, encounters, problem, encounter, splices, paths, index) -> None:  # type: ignore[no-untyped-def]
     nodes.append(Node(len(nodes), problem.as_conflict(), encounter, tuple(splices)))
     encounters.append(encounter)
     for s in splices:
         paths[s.vessel] = s.apply(paths[s.vessel])
+        index.set(s.vessel, paths[s.vessel])
 
 
 def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) -> Outcome:  # type: ignore[no-untyped-def]
@@ -148,7 +153,7 @@ def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) 
     return Outcome(paths, nodes, encounters, [u], [])
 
 
-def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified) -> Resolution | None:  # type: ignore[no-untyped-def]
+def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, index) -> Resolution | None:  # type: ignore[no-untyped-def]
     c = problem.conflict
     if c is None:
         return None
@@ -162,7 +167,10 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified) -> R
     trial = dict(paths)
     for s in outcome.splices:
         trial[s.vessel] = s.apply(trial[s.vessel])
-    after = earliest_problem(scenario, trial, certified)
+    tracks = dict(index.tracks)
+    for s in outcome.splices:
+        tracks[s.vessel] = Track(trial[s.vessel], vessels[s.vessel].heading, scenario.at_goal)
+    after = earliest_problem(scenario, trial, certified, tracks)
     if after is not None and after.key <= problem.key:
         return None
     return outcome
@@ -185,12 +193,12 @@ def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> 
     return [v for v in order if v and v not in certified]
 
 
-def _replan_one(scenario, vessels, paths, problem: Problem, certified) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
+def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
     situation = _situation(scenario, paths, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
     best = None
     for vid in _candidates(situation, problem, certified):
-        found = _replan(scenario, vessels[vid], paths, entry)
+        found = _replan(scenario, vessels[vid], paths, entry, index)
         if found is None:
             continue
         new_path, breaches = found
@@ -207,10 +215,10 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified) -> tuple[
     return vid, new_path, encounter
 
 
-def _replan(scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int) -> tuple[Path, int] | None:
-    others = {v: p for v, p in paths.items() if v != vessel.id}
-    headings = {v.id: v.heading for v in scenario.vessels}
-    planner = SpaceTimePlanner(scenario.grid, others, headings, scenario.at_goal)
+def _replan(
+    scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int, index: FleetIndex
+) -> tuple[Path, int] | None:
+    planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
@@ -229,15 +237,17 @@ def _prioritised(
     for _ in range(len(order) + 1):
         tried.add(tuple(order))
         planned: dict[str, Path] = {}
+        index = FleetIndex(scenario.at_goal, headings)
         failed = None
         for vid in order:
-            planner = SpaceTimePlanner(scenario.grid, planned, headings, scenario.at_goal)
+            planner = SpaceTimePlanner(scenario.grid, index, headings, scenario.at_goal, exclude=vid)
             found = planner.plan(vessels[vid], (vessels[vid].start,), strict=True)
             found = found or planner.plan(vessels[vid], (vessels[vid].start,), strict=False)
             if found is None:
                 failed = vid
                 break
             planned[vid] = found[0]
+            index.set(vid, found[0])
         if failed is None:
             return planned
         order = [failed] + [v for v in order if v != failed]

@@ -31,6 +31,7 @@ from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, entry_code, step_violations
+from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track
 
 __all__ = ["SpaceTimePlanner", "PENALTY"]
@@ -41,69 +42,38 @@ _FREE = 4
 _SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
 
-Episodes = tuple[tuple[int, int, int, int], ...]  # (other index, code, own entry course, other's entry course)
+Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
 
 
 class SpaceTimePlanner:
-    """Plans one vessel at a time against ``fixed`` plans of the others."""
+    """Plans one vessel at a time against the plans of the others.
+
+    ``fixed`` is either the others' plans or a :class:`~comcore.planning.occupancy.FleetIndex`
+    of the fleet; ``exclude`` names the vessel being planned, whose own entries in the index
+    are ignored.
+    """
 
     def __init__(
         self,
         grid: Grid,
-        fixed: Mapping[str, Path],
+        fixed: Mapping[str, Path] | FleetIndex,
         headings: Mapping[str, Heading | None],
         at_goal: AtGoal,
         *,
+        exclude: str | None = None,
         max_expansions: int | None = None,
     ) -> None:
         self.grid = grid
         self.at_goal = at_goal
-        self.ids = sorted(fixed)
-        self.tracks = [Track(fixed[v], headings.get(v), at_goal) for v in self.ids]
-        self.t_static = max((tr.end for tr in self.tracks), default=-1) + 1
-        # Per step: the cells the others occupy and the moves they make (from, to). Their plans
-        # may still conflict among themselves, so nothing here assumes one vessel per cell.
-        self.occ: list[set[Cell]] = []
-        self.moves: list[set[tuple[Cell, Cell]]] = []
-        for t in range(self.t_static + 1):
-            here: set[Cell] = set()
-            moves: set[tuple[Cell, Cell]] = set()
-            for tr in self.tracks:
-                c, n = tr.cell(t), tr.cell(t + 1)
-                if c is not None:
-                    here.add(c)
-                    if n is not None and n != c:
-                        moves.add((c, n))
-            self.occ.append(here)
-            self.moves.append(moves)
-        self.last_visit: dict[Cell, float] = {}
-        for tr in self.tracks:
-            for t, c in enumerate(tr.path):
-                self.last_visit[c] = max(self.last_visit.get(c, -1), t)
-            if self.stay:
-                self.last_visit[tr.path[-1]] = float("inf")
-        # Cells within close-quarters range of some vessel, per step: far from all of them a
-        # move needs no close-quarters bookkeeping (most moves, in open water).
-        self.near: list[dict[Cell, list[int]]] = []
-        for t in range(self.t_static + 1):
-            near: dict[Cell, list[int]] = {}
-            for k, tr in enumerate(self.tracks):
-                c = tr.cell(t)
-                if c is None:
-                    continue
-                for dx in _SPAN:
-                    for dy in _SPAN:
-                        near.setdefault((c[0] + dx, c[1] + dy), []).append(k)
-            self.near.append(near)
+        self.index = fixed if isinstance(fixed, FleetIndex) else FleetIndex(at_goal, headings, fixed)
+        self.exclude = exclude
+        self.t_static = self.index.t_static(exclude)
         cells = grid.width * grid.height
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
 
     @property
     def stay(self) -> bool:
         return self.at_goal is AtGoal.STAY
-
-    def _occ(self, t: int) -> set[Cell]:
-        return self.occ[min(t, self.t_static)]
 
     def plan(self, vessel: Vessel, prefix: Path, *, strict: bool = True) -> tuple[Path, int] | None:
         """The fastest plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal.
@@ -134,16 +104,15 @@ class SpaceTimePlanner:
                 continue
             closed.add(key)
             expansions += 1
-            occ_next = self._occ(t + 1)
-            moves_now = self.moves[min(t, self.t_static)]
+            index, me = self.index, self.exclude
             options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
             options.append((h, cell))  # hold: slow down, keep the course
             for nh, nxt in options:
                 if nxt != cell and not grid.is_water(nxt):
                     continue
-                if nxt in occ_next:
+                if index.occupied(nxt, t + 1, me):
                     continue
-                if nxt != cell and (nxt, cell) in moves_now:
+                if nxt != cell and index.moving(nxt, cell, t, me):
                     continue  # a swap: the hulls would pass through each other
                 if nh == _FREE:  # holding before a first move: course still open
                     new_eps: Episodes = ()
@@ -163,18 +132,18 @@ class SpaceTimePlanner:
         return None
 
     def _goal_ok(self, goal: Cell, t: int) -> bool:
-        return not self.stay or self.last_visit.get(goal, -1) < t
+        return not self.stay or self.index.last_visit(goal, self.exclude) < t
 
     def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int) -> tuple[Episodes, int]:
         """The episodes open after moving ``cell -> nxt`` on course ``h`` at step ``t``, and the breaches."""
-        near = self.near[min(t, self.t_static)].get(nxt)
+        near = self.index.near_of(nxt, t, self.exclude)
         if near is None:
             return (), 0
         active = {e[0]: e for e in eps}
         out = []
         breaches = 0
         for k in near:
-            tr = self.tracks[k]
+            tr = self.index.tracks[k]
             e = active.get(k)
             under_way = tr.under_way(t)
             if e is None:

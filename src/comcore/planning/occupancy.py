@@ -1,0 +1,139 @@
+"""A space-time occupancy index of the fleet's plans, updated per plan change, not rebuilt.
+
+Per step ``t``: which vessels are in each cell, which moves ``(from, to)`` they make
+between ``t`` and ``t + 1``, and which vessels are within close-quarters range of each
+cell. Beyond the last step the index holds (``t > horizon``) the world is static: under
+``stay`` the vessels are moored on their goals, under ``leave`` they are gone. Replacing
+one vessel's plan touches only that vessel's entries, so replanning vessel after vessel
+costs the length of the plans changed, not of the whole fleet's.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+from comcore.model.conflict import Path
+from comcore.model.geometry import Cell, Heading
+from comcore.model.scenario import AtGoal
+from comcore.planning.close_quarters import CQ_RANGE
+from comcore.planning.tracks import Track
+
+__all__ = ["FleetIndex"]
+
+_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
+_INF = float("inf")
+
+
+class FleetIndex:
+    """The plans of a set of vessels, indexed by step."""
+
+    def __init__(
+        self, at_goal: AtGoal, headings: Mapping[str, Heading | None], paths: Mapping[str, Path] | None = None
+    ) -> None:
+        self.at_goal = at_goal
+        self.stay = at_goal is AtGoal.STAY
+        self.headings = dict(headings)
+        self.tracks: dict[str, Track] = {}
+        self.ends: dict[str, int] = {}
+        self.horizon = 0  # steps 0..horizon are stored; later steps look like the horizon
+        self.occ: list[dict[Cell, list[str]]] = [{}]
+        self.moves: list[dict[tuple[Cell, Cell], list[str]]] = [{}]
+        self.near: list[dict[Cell, list[str]]] = [{}]
+        self.visits: dict[Cell, dict[str, float]] = {}
+        for vid in sorted(paths or {}):
+            self.set(vid, (paths or {})[vid])
+
+    def __contains__(self, vid: str) -> bool:
+        return vid in self.tracks
+
+    def ids(self) -> list[str]:
+        return sorted(self.tracks)
+
+    # -- updates ----------------------------------------------------------------------------
+    def set(self, vid: str, path: Path) -> None:
+        """Add ``vid``'s plan, or replace it."""
+        if vid in self.tracks:
+            self.remove(vid)
+        track = Track(path, self.headings.get(vid), self.at_goal)
+        end = track.end
+        if end + 1 > self.horizon:
+            self._extend(end + 1)
+        self.tracks[vid] = track
+        self.ends[vid] = end
+        self._entries(vid, track, range(self.horizon + 1), add=True)
+        visits = self.visits
+        for t, c in enumerate(path):
+            d = visits.setdefault(c, {})
+            d[vid] = max(d.get(vid, -1), t)
+        if self.stay:
+            visits.setdefault(path[-1], {})[vid] = _INF
+
+    def remove(self, vid: str) -> None:
+        track = self.tracks.pop(vid)
+        del self.ends[vid]
+        self._entries(vid, track, range(self.horizon + 1), add=False)
+        for c in set(track.path):
+            self.visits[c].pop(vid, None)
+
+    def _extend(self, horizon: int) -> None:
+        """Store steps up to ``horizon``; the new steps repeat the static world (moored vessels)."""
+        old = self.horizon
+        for _ in range(old + 1, horizon + 1):
+            self.occ.append({})
+            self.moves.append({})
+            self.near.append({})
+        self.horizon = horizon
+        if self.stay:
+            for vid, track in self.tracks.items():
+                self._entries(vid, track, range(old + 1, horizon + 1), add=True)
+
+    def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
+        occ, moves, near = self.occ, self.moves, self.near
+        for t in steps:
+            c = track.cell(t)
+            if c is None:
+                continue
+            _edit(occ[t], c, vid, add)
+            n = track.cell(t + 1)
+            if n is not None and n != c:
+                _edit(moves[t], (c, n), vid, add)
+            x, y = c
+            nt = near[t]
+            for dx in _SPAN:
+                for dy in _SPAN:
+                    _edit(nt, (x + dx, y + dy), vid, add)
+
+    # -- queries, leaving one vessel out --------------------------------------------------
+    def t_static(self, exclude: str | None) -> int:
+        """The first step from which every vessel but ``exclude`` has arrived or left."""
+        return max((e for v, e in self.ends.items() if v != exclude), default=-1) + 1
+
+    def occupied(self, cell: Cell, t: int, exclude: str | None) -> bool:
+        vs = self.occ[min(t, self.horizon)].get(cell)
+        return bool(vs) and (exclude not in vs or len(vs) > 1)
+
+    def moving(self, a: Cell, b: Cell, t: int, exclude: str | None) -> bool:
+        vs = self.moves[min(t, self.horizon)].get((a, b))
+        return bool(vs) and (exclude not in vs or len(vs) > 1)
+
+    def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
+        vs = self.near[min(t, self.horizon)].get(cell)
+        if not vs:
+            return None
+        if exclude in vs:
+            vs = [v for v in vs if v != exclude]
+            return sorted(vs) if vs else None
+        return sorted(vs)
+
+    def last_visit(self, cell: Cell, exclude: str | None) -> float:
+        return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
+
+
+def _edit(table: dict, key: object, vid: str, add: bool) -> None:  # type: ignore[type-arg]
+    if add:
+        table.setdefault(key, []).append(vid)
+    else:
+        lst = table[key]
+        lst.remove(vid)
+        if not lst:
+            del table[key]
