@@ -104,8 +104,8 @@ def _movingai(map_name: str, scen: str, k: int) -> Callable[[], Scenario]:
 def instances(quick: bool) -> Iterator[Instance]:
     from comcore.traffic import border_entries
 
-    sides = (7, 32, 64) if quick else SIDES
-    fleets = (2, 10, 50, 100, 200) if quick else FLEETS
+    sides = (7, 32) if quick else SIDES
+    fleets = (2, 10, 50) if quick else FLEETS
     for side in sides:
         for n in fleets:
             if n > len(border_entries(side, side)):
@@ -114,7 +114,7 @@ def instances(quick: bool) -> Iterator[Instance]:
                 yield Instance(
                     "scaling", f"transit-{side}-n{n}-l{int(100 * land)}", _transit(1, side, n, land), n, side, land
                 )
-    for n in (10, 50, 100) if quick else (10, 25, 50, 100):
+    for n in (10, 25) if quick else (10, 25, 50, 100):
         yield Instance("peers", f"random-32-n{n}-stay", _random_stay(1, 32, n), n, 32, 0.0, peers=True)
     maps = (("random-32-32-10.map", "random-32-32-10-random-1.scen"),)
     if not quick:

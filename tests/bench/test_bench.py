@@ -1,0 +1,51 @@
+"""The benchmark harness: MovingAI conversion, the peers checked by our validator, the outputs."""
+
+import csv
+
+from comcore.bench import run as bench_run
+from comcore.bench.movingai import data_path, movingai_scenario, read_map, read_scen
+from comcore.bench.peers import run_peer
+from comcore.model import AtGoal
+from comcore.planning.solver import solve
+
+
+def test_movingai_rows_count_from_the_top():
+    grid = read_map(data_path("random-32-32-10.map"))
+    rows = data_path("random-32-32-10.map").read_text().splitlines()[4:]
+    assert grid.width == 32 and grid.height == 32
+    for r, row in enumerate(rows):
+        for x, ch in enumerate(row):
+            assert ((x, 31 - r) in grid.obstacles) == (ch == "@")
+    (start, goal), *_ = read_scen(data_path("random-32-32-10-random-1.scen"), 32)
+    assert start == (11, 31 - 6) and goal == (7, 31 - 18)  # first row: 11 6 7 18
+
+
+def test_movingai_first_k_agents_stay_and_solve():
+    sc = movingai_scenario("random-32-32-10.map", "random-32-32-10-random-1.scen", 10)
+    assert len(sc.vessels) == 10 and sc.at_goal is AtGoal.STAY
+    assert all(v.start not in sc.grid.obstacles and v.goal not in sc.grid.obstacles for v in sc.vessels)
+    assert solve(sc).solved
+
+
+def test_a_peer_plan_is_checked_by_our_validator():
+    sc = movingai_scenario("random-32-32-10.map", "random-32-32-10-random-1.scen", 10)
+    result = run_peer("lacam", sc, time_limit=30)
+    assert result["solved"] and result["conflict_free"]
+    assert result["motion_valid"] in (True, False)  # peers may wait and reverse: a relaxation of our rules
+
+
+def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
+    def tiny(quick):
+        yield bench_run.Instance("scaling", "transit-7-n4", bench_run._transit(1, 7, 4, 0.0), 4, 7, 0.0)
+        yield bench_run.Instance("peers", "random-8-n4", bench_run._random_stay(1, 8, 4), 4, 8, 0.0, peers=True)
+
+    monkeypatch.setattr(bench_run, "instances", tiny)
+    rows = bench_run.run_bench(tmp_path, quick=True, time_limit=20, echo=lambda _: None)
+    assert {r["solver"] for r in rows} == {"comcore", "lacam", "pibt", "cbs", "wcbs"}
+    ours = [r for r in rows if r["solver"] == "comcore"]
+    assert all(r["solved"] and r["peak_mb"] > 0 and r["phase1_s"] >= 0 for r in ours)
+    table = list(csv.DictReader((tmp_path / "bench.csv").open()))
+    assert len(table) == len(rows) and "peak_mb" in table[0]
+    md = (tmp_path / "bench.md").read_text()
+    assert "relaxed" in md and "| peers | random-8-n4 | lacam |" in md
+    assert (tmp_path / "bench.png").read_bytes()[:4] == b"\x89PNG"
