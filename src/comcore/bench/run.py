@@ -149,8 +149,9 @@ def _ours(inst: Instance, queue: Any) -> None:
         "motion_valid": sol.solved,
         "note": "" if sol.solved else sol.unresolved[0].reason,
     }
-    queue.put(row)  # the timing is safe even if the traced run below is stopped
-    if total < 10.0:
+    traced = total < 10.0
+    queue.put({**row, "more": traced})  # the timing is safe even if the traced run below is stopped
+    if traced:
         tracemalloc.start()
         solve(sc)
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
@@ -166,7 +167,7 @@ def _peer(name: str, inst: Instance, limit: float, queue: Any) -> None:
 
 def _in_child(target: Callable[..., None], args: tuple[Any, ...], limit: float) -> dict[str, Any]:
     """Run ``target`` in a forked child; its first message within ``limit`` seconds is the result, and
-    a second one (the same row with ``peak_mb``) is waited for a little longer."""
+    when it says ``more``, a second one (the same row with ``peak_mb``) is waited for a little longer."""
     import queue as queues
 
     ctx = mp.get_context("fork")
@@ -176,7 +177,7 @@ def _in_child(target: Callable[..., None], args: tuple[Any, ...], limit: float) 
     result: dict[str, Any] | None = None
     try:
         result = q.get(timeout=limit)
-        if "peak_mb" not in result and "total_s" in result:
+        if result.pop("more", False):
             result = q.get(timeout=min(60.0, 3 * limit))
     except queues.Empty:
         pass
@@ -298,13 +299,17 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     series: dict[str, list[tuple[int, float]]] = {}
     for r in rows:
         if r.get("solved") and r.get("total_s"):
-            key = f"{r['solver']} ({r['suite']}{', ' + str(r['side']) if r['suite'] == 'scaling' else ''})"
+            where = f", {r['side']}², land {int(100 * r['land'])} %" if r["suite"] == "scaling" else ""
+            key = f"{r['solver']} ({r['suite']}{where})"
             series.setdefault(key, []).append((r["vessels"], max(r["total_s"], 1e-5)))
     for key, pts in sorted(series.items()):
         pts = sorted(pts)
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=key, markersize=4)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    sizes = sorted({n for pts in series.values() for n, _ in pts})
+    ax.set_xticks(sizes, [str(n) for n in sizes])
+    ax.minorticks_off()
     ax.set_xlabel("vessels")
     ax.set_ylabel("time to solve (s)")
     ax.grid(alpha=0.3, which="both")

@@ -40,6 +40,8 @@ class FleetIndex:
         self.moves: list[dict[tuple[Cell, Cell], list[str]]] = [{}]
         self.near: list[dict[Cell, list[str]]] = [{}]
         self.visits: dict[Cell, dict[str, float]] = {}
+        self._built = False  # the per-step tables are built on the first query, then kept up to date
+        self._tabled: set[str] = set()  # vessels whose entries are in the tables
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
 
@@ -55,12 +57,17 @@ class FleetIndex:
         if vid in self.tracks:
             self.remove(vid)
         track = Track(path, self.headings.get(vid), self.at_goal)
-        end = track.end
-        if end + 1 > self.horizon:
-            self._extend(end + 1)
         self.tracks[vid] = track
-        self.ends[vid] = end
+        self.ends[vid] = track.end
+        if self._built:
+            self._add(vid, track)
+
+    def _add(self, vid: str, track: Track) -> None:
+        if track.end + 1 > self.horizon:
+            self._extend(track.end + 1)
         self._entries(vid, track, range(self.horizon + 1), add=True)
+        self._tabled.add(vid)
+        path = track.path
         visits = self.visits
         for t, c in enumerate(path):
             d = visits.setdefault(c, {})
@@ -71,9 +78,18 @@ class FleetIndex:
     def remove(self, vid: str) -> None:
         track = self.tracks.pop(vid)
         del self.ends[vid]
+        if vid not in self._tabled:
+            return
+        self._tabled.discard(vid)
         self._entries(vid, track, range(self.horizon + 1), add=False)
         for c in set(track.path):
             self.visits[c].pop(vid, None)
+
+    def _ensure(self) -> None:
+        if not self._built:
+            self._built = True
+            for vid in sorted(self.tracks):
+                self._add(vid, self.tracks[vid])
 
     def _extend(self, horizon: int) -> None:
         """Store steps up to ``horizon``; the new steps repeat the static world (moored vessels)."""
@@ -84,8 +100,8 @@ class FleetIndex:
             self.near.append({})
         self.horizon = horizon
         if self.stay:
-            for vid, track in self.tracks.items():
-                self._entries(vid, track, range(old + 1, horizon + 1), add=True)
+            for vid in self._tabled:
+                self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
         occ, moves, near = self.occ, self.moves, self.near
@@ -109,14 +125,17 @@ class FleetIndex:
         return max((e for v, e in self.ends.items() if v != exclude), default=-1) + 1
 
     def occupied(self, cell: Cell, t: int, exclude: str | None) -> bool:
+        self._ensure()
         vs = self.occ[min(t, self.horizon)].get(cell)
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def moving(self, a: Cell, b: Cell, t: int, exclude: str | None) -> bool:
+        self._ensure()
         vs = self.moves[min(t, self.horizon)].get((a, b))
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
+        self._ensure()
         vs = self.near[min(t, self.horizon)].get(cell)
         if not vs:
             return None
@@ -126,6 +145,7 @@ class FleetIndex:
         return sorted(vs)
 
     def last_visit(self, cell: Cell, exclude: str | None) -> float:
+        self._ensure()
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 
