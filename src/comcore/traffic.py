@@ -70,9 +70,7 @@ def transit_scene(
             v = Vessel(f"v{len(fleet):02d}", start, _opposite(start, heading, width, height, rng), heading)
             if at_goal is AtGoal.STAY and v.goal in goals:
                 continue  # under stay, two vessels bound for one cell could never both arrive
-            try:
-                finder.find_path(grid, v)
-            except NoPathError:
+            if not _plannable(grid, v, finder):
                 continue
             fleet.append(v)
             goals.add(v.goal)

@@ -12,13 +12,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from comcore.io.atomic import write_bytes_atomic
+from comcore.model.grid import Grid
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Solution
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
-__all__ = ["draw_plan", "save_plan_figure", "vessel_colours"]
+__all__ = ["draw_plan", "draw_water", "save_plan_figure", "vessel_colours"]
 
 _PALETTE = (
     "tab:red",
@@ -54,23 +55,11 @@ def draw_plan(
 ) -> None:
     """Draw ``scenario`` and, if given, ``solution``: resolved paths solid over the phase-1 ones
     dashed, or with ``before`` only the phase-1 paths and the conflicts they would meet."""
-    from matplotlib.patches import Rectangle
 
     g = scenario.grid
     L = g.cell_size
     W, H = g.width * L, g.height * L
-    ax.set_xlim(0, W)
-    ax.set_ylim(0, H)  # y grows north: north-up
-    ax.set_aspect("equal")
-    ax.set_xlabel("x east (m)")
-    ax.set_ylabel("y north (m)")
-    if g.width <= 64 and g.height <= 64:
-        ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
-        ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
-        ax.grid(which="minor", color="0.85", linewidth=0.6)
-    ax.tick_params(which="minor", length=0)
-    for x, y in sorted(g.obstacles):
-        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="0.55", edgecolor="0.4", linewidth=0.5, zorder=1))
+    draw_water(ax, g)
     ids = [v.id for v in scenario.vessels]
     colours = vessel_colours(ids)
     n = len(ids)
@@ -115,7 +104,6 @@ def draw_plan(
             )
     if solution is not None and not before and solution.speed_changes():
         ax.plot([], [], "s", markerfacecolor="none", markeredgecolor="0.3", label="slows down (holds)")
-    ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
     if solution is not None and n <= 12:
         ax.legend(
             loc="upper left",
@@ -170,6 +158,26 @@ def geo_ticks(ax: Axes, origin: tuple[float, float], width_m: float, height_m: f
         axis.tick_params(labelsize=6)
     top.xaxis.set_major_formatter(lambda v, _: f"{v:.4f}")
     right.yaxis.set_major_formatter(lambda v, _: f"{v:.4f}")
+
+
+def draw_water(ax: Axes, g: Grid) -> None:
+    """The north-up metric frame of a grid: cell lines, land shaded, a north mark (SPEC §1)."""
+    from matplotlib.patches import Rectangle
+
+    L = g.cell_size
+    ax.set_xlim(0, g.width * L)
+    ax.set_ylim(0, g.height * L)  # y grows north: north-up
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    if g.width <= 64 and g.height <= 64:
+        ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
+        ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
+        ax.grid(which="minor", color="0.85", linewidth=0.6)
+    ax.tick_params(which="minor", length=0)
+    for x, y in sorted(g.obstacles):
+        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="0.55", edgecolor="0.4", linewidth=0.5, zorder=1))
+    ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
 
 
 def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **kw: Any) -> None:

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from comcore.io.atomic import write_bytes_atomic
-from comcore.viz.figure import vessel_colours
+from comcore.viz.figure import draw_water, vessel_colours
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -20,22 +20,7 @@ __all__ = ["save_run_figure", "save_animation"]
 
 
 def _background(ax: Axes, result: SimResult) -> None:
-    from matplotlib.patches import Rectangle
-
-    g = result.scenario.grid
-    L = g.cell_size
-    ax.set_xlim(0, g.width * L)
-    ax.set_ylim(0, g.height * L)  # north-up
-    ax.set_aspect("equal")
-    ax.set_xlabel("x east (m)")
-    ax.set_ylabel("y north (m)")
-    if g.width <= 64 and g.height <= 64:
-        ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
-        ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
-        ax.grid(which="minor", color="0.88", linewidth=0.6)
-    for x, y in sorted(g.obstacles):
-        ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="0.55", edgecolor="0.4", linewidth=0.5))
-    ax.text(0.99, 0.99, "N ↑", transform=ax.transAxes, ha="right", va="top", fontsize=9, fontweight="bold")
+    draw_water(ax, result.scenario.grid)
 
 
 def _tracks(result: SimResult) -> dict[str, list[tuple[float, float, float, float]]]:
