@@ -300,6 +300,8 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     for r in rows:
         if r.get("solved") and r.get("total_s"):
             where = f", {r['side']}², land {int(100 * r['land'])} %" if r["suite"] == "scaling" else ""
+            if r["suite"] == "movingai":
+                where = ", " + r["instance"].rsplit("-k", 1)[0]
             key = f"{r['solver']} ({r['suite']}{where})"
             series.setdefault(key, []).append((r["vessels"], max(r["total_s"], 1e-5)))
     for key, pts in sorted(series.items()):
