@@ -110,60 +110,56 @@ def free_port():
         return s.getsockname()[1]
 
 
-def test_dask_on_a_real_local_cluster_gives_the_same_rows(serial, tmp_path):
-    spec, out = serial
-    port = free_port()
-    dask = str(Path(sys.executable).with_name("dask"))
-    env = {**os.environ, "DASK_DISTRIBUTED__WORKER__DAEMON": "False"}
-    sched = subprocess.Popen(
-        [dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0"],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        env=env,
-    )
-    workers = [
-        subprocess.Popen(
-            [dask, "worker", f"tcp://127.0.0.1:{port}", "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-            env=env,
+class LocalDask:
+    """A real Dask scheduler and workers, started on loopback as separate processes."""
+
+    def __init__(self, workers=2):
+        self.port = free_port()
+        self.address = f"tcp://127.0.0.1:{self.port}"
+        dask = str(Path(sys.executable).with_name("dask"))
+        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+        self.scheduler = subprocess.Popen(
+            [dask, "scheduler", "--host", "127.0.0.1", "--port", str(self.port), "--dashboard-address", ":0"], **quiet
         )
-        for _ in range(2)
-    ]
-    try:
+        self.workers = [
+            subprocess.Popen(
+                [dask, "worker", self.address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard"], **quiet
+            )
+            for _ in range(workers)
+        ]
         from dask.distributed import Client
 
         deadline = time.time() + 60
-        while True:  # wait for both workers to join
+        while True:  # wait for the workers to join
             try:
-                with Client(f"tcp://127.0.0.1:{port}", timeout="5s") as c:
-                    if len(c.scheduler_info()["workers"]) >= 2:
-                        break
+                with Client(self.address, timeout="5s") as c:
+                    if len(c.scheduler_info()["workers"]) >= workers:
+                        return
             except OSError:
                 pass
             assert time.time() < deadline, "the local Dask cluster did not come up"
             time.sleep(0.5)
+
+    def close(self):
+        for p in (*self.workers, self.scheduler):
+            p.kill()
+        for p in (*self.workers, self.scheduler):
+            p.wait(timeout=30)
+
+
+def test_dask_on_a_real_local_cluster_gives_the_same_rows(serial, tmp_path):
+    spec, out = serial
+    cluster = LocalDask()
+    try:
         assert (
             main(
-                [
-                    "campaign",
-                    str(spec),
-                    "-o",
-                    str(tmp_path / "d"),
-                    "--executor",
-                    "dask",
-                    "--scheduler",
-                    f"tcp://127.0.0.1:{port}",
-                ]
+                ["campaign", str(spec), "-o", str(tmp_path / "d"), "--executor", "dask", "--scheduler", cluster.address]
             )
             == 0
         )
         assert rows(tmp_path / "d") == rows(out)
     finally:
-        for p in (*workers, sched):
-            p.terminate()
-        for p in (*workers, sched):
-            p.wait(timeout=30)
+        cluster.close()
 
 
 def slow_spec(tmp_path):
@@ -252,3 +248,22 @@ def test_report(serial):
     assert "| transit-10 | 24 |" in text and "%" in text and "[" in text
     for png in ("solve-rate.png", "time.png"):
         assert (out / png).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_dask_worker_killed_mid_run_has_its_chunks_redone(tmp_path):
+    spec = slow_spec(tmp_path)
+    cluster = LocalDask()
+    try:
+        out = tmp_path / "dk"
+        proc = run_cli("campaign", str(spec), "-o", str(out), "--executor", "dask", "--scheduler", cluster.address)
+        wait_for_chunks(out, 1, proc)
+        victim = cluster.workers[0]
+        for child in children(victim.pid):  # the worker process its nanny runs, then the nanny itself
+            os.kill(child, signal.SIGKILL)
+        victim.kill()
+        stdout, stderr = proc.communicate(timeout=300)
+        assert proc.returncode == 0, stderr
+    finally:
+        cluster.close()
+    assert main(["campaign", str(spec), "-o", str(tmp_path / "ref"), "--executor", "serial"]) == 0
+    assert rows(out) == rows(tmp_path / "ref")
