@@ -95,7 +95,7 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
                 scenario, paths, nodes, encounters, problem, "no safe plan found after prioritised planning"
             )
         prioritised_done = True
-        whole = _prioritised(scenario, vessels, paths)
+        whole = _prioritised(scenario, vessels)
         if whole is None:
             return _give_up(
                 scenario, paths, nodes, encounters, problem, "no vessel order gives every vessel a safe plan"
@@ -228,9 +228,8 @@ def _replan(
     return planner.plan(vessel, (vessel.start,), strict=False)
 
 
-def _prioritised(
-    scenario: Scenario, vessels: Mapping[str, Vessel], paths: Mapping[str, Path]
-) -> dict[str, Path] | None:
+def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str, Path] | None:
+    """Every vessel from her start, one after another, each around those planned before her."""
     headings = {v.id: v.heading for v in scenario.vessels}
     order = sorted(vessels)
     tried: set[tuple[str, ...]] = set()
