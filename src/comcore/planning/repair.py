@@ -110,7 +110,9 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
     nodes.append(Node(len(nodes)))
-    return Outcome(paths, nodes, encounters, [], _departures(scenario, paths))
+    # With no vessel certified, the last sweep judged every pair and found no breach: nothing to report.
+    departures = _departures(scenario, paths) if certified else []
+    return Outcome(paths, nodes, encounters, [], departures)
 
 
 def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | None:
