@@ -168,7 +168,7 @@ def slow_spec(tmp_path):
         "families": [
             {
                 "name": "t",
-                "count": 12,
+                "count": 24,
                 "grid": {"width": 12, "height": 12},
                 "vessels": 8,
                 "traffic": "transit",
@@ -203,7 +203,7 @@ def test_killed_run_resumes_running_only_what_is_missing(tmp_path):
     proc.kill()
     proc.wait()
     done = sorted(p.name for p in (out / "chunks").glob("*.parquet"))
-    assert 2 <= len(done) < 6 and not (out / "results.parquet").exists()
+    assert 2 <= len(done) < 12 and not (out / "results.parquet").exists()
     before = {p: (out / "chunks" / p).stat().st_mtime_ns for p in done}
     assert main(["campaign", str(spec), "-o", str(out), "--executor", "serial"]) == 0
     assert {p: (out / "chunks" / p).stat().st_mtime_ns for p in done} == before  # not run again
