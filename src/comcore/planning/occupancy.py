@@ -10,6 +10,7 @@ costs the length of the plans changed, not of the whole fleet's.
 
 from __future__ import annotations
 
+from bisect import insort
 from collections.abc import Iterable, Mapping
 
 from comcore.model.conflict import Path
@@ -85,7 +86,8 @@ class FleetIndex:
         for c in set(track.path):
             self.visits[c].pop(vid, None)
 
-    def _ensure(self) -> None:
+    def ensure_tables(self) -> None:
+        """Build the per-step tables now, if no query has yet."""
         if not self._built:
             self._built = True
             for vid in sorted(self.tracks):
@@ -117,7 +119,7 @@ class FleetIndex:
             nt = near[t]
             for dx in _SPAN:
                 for dy in _SPAN:
-                    _edit(nt, (x + dx, y + dy), vid, add)
+                    _edit(nt, (x + dx, y + dy), vid, add, keep_sorted=True)
 
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
@@ -125,33 +127,38 @@ class FleetIndex:
         return max((e for v, e in self.ends.items() if v != exclude), default=-1) + 1
 
     def occupied(self, cell: Cell, t: int, exclude: str | None) -> bool:
-        self._ensure()
+        self.ensure_tables()
         vs = self.occ[min(t, self.horizon)].get(cell)
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def moving(self, a: Cell, b: Cell, t: int, exclude: str | None) -> bool:
-        self._ensure()
+        self.ensure_tables()
         vs = self.moves[min(t, self.horizon)].get((a, b))
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
-        self._ensure()
+        """The vessels within close-quarters range of ``cell`` at ``t``, in id order (kept sorted)."""
+        self.ensure_tables()
         vs = self.near[min(t, self.horizon)].get(cell)
         if not vs:
             return None
         if exclude in vs:
             vs = [v for v in vs if v != exclude]
-            return sorted(vs) if vs else None
-        return sorted(vs)
+            return vs or None
+        return vs
 
     def last_visit(self, cell: Cell, exclude: str | None) -> float:
-        self._ensure()
+        self.ensure_tables()
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 
-def _edit(table: dict, key: object, vid: str, add: bool) -> None:  # type: ignore[type-arg]
+def _edit(table: dict, key: object, vid: str, add: bool, *, keep_sorted: bool = False) -> None:  # type: ignore[type-arg]
     if add:
-        table.setdefault(key, []).append(vid)
+        lst = table.setdefault(key, [])
+        if keep_sorted:
+            insort(lst, vid)
+        else:
+            lst.append(vid)
     else:
         lst = table[key]
         lst.remove(vid)

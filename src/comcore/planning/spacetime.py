@@ -94,6 +94,9 @@ class SpaceTimePlanner:
         eps_of = [start_eps]
         heap = [(t0 + _manhattan(prefix[-1], goal), -t0, 0)]
         closed: set[tuple[Cell, int, int, Episodes]] = set()
+        index, me = self.index, self.exclude
+        index.ensure_tables()
+        occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
         expansions = 0
         while heap and expansions < self.max_expansions:
             _, _, n = heappop(heap)
@@ -104,16 +107,21 @@ class SpaceTimePlanner:
                 continue
             closed.add(key)
             expansions += 1
-            index, me = self.index, self.exclude
+            # The index's tables, looked up inline (this loop is the planner's hot path).
+            occ_next = occ_tables[t + 1 if t + 1 < horizon else horizon]
+            moves_now = move_tables[t if t < horizon else horizon]
             options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
             options.append((h, cell))  # hold: slow down, keep the course
             for nh, nxt in options:
                 if nxt != cell and not grid.is_water(nxt):
                     continue
-                if index.occupied(nxt, t + 1, me):
-                    continue
-                if nxt != cell and index.moving(nxt, cell, t, me):
-                    continue  # a swap: the hulls would pass through each other
+                vs = occ_next.get(nxt)
+                if vs and (me not in vs or len(vs) > 1):
+                    continue  # another vessel is there
+                if nxt != cell:
+                    vs = moves_now.get((nxt, cell))
+                    if vs and (me not in vs or len(vs) > 1):
+                        continue  # a swap: the hulls would pass through each other
                 if nh == _FREE:  # holding before a first move: course still open
                     new_eps: Episodes = ()
                     breaches = 0
