@@ -134,9 +134,7 @@ def scenario_from_ais(
             "course_from": "heading" if r.mmsi in sel.course_from_heading else "cog",
         }
         speed = r.sog * KNOT if r.sog * KNOT <= 50 else DEFAULT_SPEED_MPS
-        fleet.append(
-            Vessel(r.mmsi, cell, goal, Heading(round(course / 90.0) % 4), MappingProxyType(meta), speed=max(speed, 0.1))
-        )
+        fleet.append(Vessel(r.mmsi, cell, goal, Heading.nearest(course), MappingProxyType(meta), speed=max(speed, 0.1)))
     sel.kept = kept
     return Scenario(name, grid, tuple(fleet), at_goal, origin=origin), sel
 

@@ -61,6 +61,15 @@ class Heading(IntEnum):
         return Heading((self.value + 2) % 4)
 
     @classmethod
+    def nearest(cls, degrees: float) -> Heading:
+        """The compass point nearest a bearing in degrees clockwise from north (45° rounds to even).
+
+        >>> Heading.nearest(44.0), Heading.nearest(350.0)
+        (<Heading.N: 0>, <Heading.N: 0>)
+        """
+        return cls(round(degrees / 90.0) % 4)
+
+    @classmethod
     def between(cls, a: Cell, b: Cell) -> Heading:
         """The heading of the move from cell ``a`` to the 4-neighbour ``b``.
 

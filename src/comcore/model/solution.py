@@ -8,7 +8,18 @@ from typing import Any
 from comcore.model.conflict import Conflict, ConflictKind, Path
 from comcore.model.geometry import Cell
 
-__all__ = ["first_action", "Departure", "Encounter", "Node", "Solution", "Splice", "Status", "Unresolved", "FORMAT"]
+__all__ = [
+    "first_action",
+    "holds",
+    "Departure",
+    "Encounter",
+    "Node",
+    "Solution",
+    "Splice",
+    "Status",
+    "Unresolved",
+    "FORMAT",
+]
 
 FORMAT = "comcore.solution/1"
 
@@ -129,6 +140,11 @@ class Splice:
         return path[: self.start] + self.inserted + path[end:]
 
 
+def holds(path: Path) -> tuple[int, ...]:
+    """The steps ``t`` at which a vessel holds her cell (``path[t] == path[t-1]``): speed changes."""
+    return tuple(t for t in range(1, len(path)) if path[t] == path[t - 1])
+
+
 def first_action(old: Path, new: Path) -> str | None:
     """How ``new`` first departs from ``old``: ``starboard``, ``port`` or ``slow-down`` (``None``: same path)."""
     from comcore.model.geometry import Heading
@@ -182,7 +198,7 @@ class Solution:
         """Per vessel that holds a cell, the steps ``t`` with ``path[t] == path[t-1]``."""
         out = {}
         for v, p in sorted(self.paths.items()):
-            ts = tuple(t for t in range(1, len(p)) if p[t] == p[t - 1])
+            ts = holds(p)
             if ts:
                 out[v] = ts
         return out

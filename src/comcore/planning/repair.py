@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from comcore.model.conflict import Conflict, ConflictKind, Path
 from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal, Scenario
-from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action
+from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, holds
 from comcore.model.vessel import Vessel
 from comcore.planning.close_quarters import judge_plan, tracks_for
 from comcore.planning.conflicts import earliest_conflict
@@ -280,8 +280,8 @@ def _encounter(
 ) -> Encounter:
     rules = s.rules
     changed = sorted(v for v in new if new[v] != old[v])
-    holds = tuple((v, ts) for v in changed if (ts := _holds(new[v])))
-    if holds and "8" not in rules:
+    held = tuple((v, ts) for v in changed if (ts := holds(new[v])))
+    if held and "8" not in rules:
         rules = rules + ("8",)
     if departure:
         rules = ("2(b)",) + rules
@@ -297,13 +297,9 @@ def _encounter(
         manoeuvre,
         conflict=problem.kind,
         steps_added=added,
-        holds=holds,
+        holds=held,
         actions=tuple((v, first_action(old[v], new[v]) or "none") for v in changed),
     )
-
-
-def _holds(path: Path) -> tuple[int, ...]:
-    return tuple(t for t in range(1, len(path)) if path[t] == path[t - 1])
 
 
 def _departures(scenario: Scenario, paths: Mapping[str, Path]) -> list[Departure]:

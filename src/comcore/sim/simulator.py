@@ -284,7 +284,7 @@ def _course_on_plan(plan: TimedPlan, t: float, size: float, state: ShipState) ->
         for j in range(k, 0, -1):
             if plan.cells[j] != plan.cells[j - 1]:
                 return Heading.between(plan.cells[j - 1], plan.cells[j])
-    return Heading(round(state.heading / 90.0) % 4)
+    return Heading.nearest(state.heading)
 
 
 def _component(start: str, near: Mapping[str, set[str]]) -> set[str]:
