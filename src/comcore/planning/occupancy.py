@@ -2,7 +2,9 @@
 
 Per step ``t``: which vessels are in each cell, which moves ``(from, to)`` they make
 between ``t`` and ``t + 1``, and which vessels are within close-quarters range of each
-cell. Beyond the last step the index holds (``t > horizon``) the world is static: under
+cell (worked out on the first query of a cell and remembered until a vessel near it
+changes plan: a fleet on a large grid never pays for the cells nobody asks about).
+Beyond the last step the index holds (``t > horizon``) the world is static: under
 ``stay`` the vessels are moored on their goals, under ``leave`` they are gone. Replacing
 one vessel's plan touches only that vessel's entries, so replanning vessel after vessel
 costs the length of the plans changed, not of the whole fleet's.
@@ -10,7 +12,6 @@ costs the length of the plans changed, not of the whole fleet's.
 
 from __future__ import annotations
 
-from bisect import insort
 from collections.abc import Iterable, Mapping
 
 from comcore.model.conflict import Path
@@ -39,7 +40,7 @@ class FleetIndex:
         self.horizon = 0  # steps 0..horizon are stored; later steps look like the horizon
         self.occ: list[dict[Cell, list[str]]] = [{}]
         self.moves: list[dict[tuple[Cell, Cell], list[str]]] = [{}]
-        self.near: list[dict[Cell, list[str]]] = [{}]
+        self._near: list[dict[Cell, list[str]]] = [{}]  # remembered answers of near_of, per step
         self.visits: dict[Cell, dict[str, float]] = {}
         self._built = False  # the per-step tables are built on the first query, then kept up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
@@ -99,14 +100,14 @@ class FleetIndex:
         for _ in range(old + 1, horizon + 1):
             self.occ.append({})
             self.moves.append({})
-            self.near.append({})
+            self._near.append({})
         self.horizon = horizon
         if self.stay:
             for vid in self._tabled:
                 self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
-        occ, moves, near = self.occ, self.moves, self.near
+        occ, moves, near = self.occ, self.moves, self._near
         for t in steps:
             c = track.cell(t)
             if c is None:
@@ -115,11 +116,12 @@ class FleetIndex:
             n = track.cell(t + 1)
             if n is not None and n != c:
                 _edit(moves[t], (c, n), vid, add)
-            x, y = c
             nt = near[t]
-            for dx in _SPAN:
-                for dy in _SPAN:
-                    _edit(nt, (x + dx, y + dy), vid, add, keep_sorted=True)
+            if nt:
+                x, y = c
+                for dx in _SPAN:
+                    for dy in _SPAN:
+                        nt.pop((x + dx, y + dy), None)
 
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
@@ -139,7 +141,15 @@ class FleetIndex:
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
         """The vessels within close-quarters range of ``cell`` at ``t``, in id order (kept sorted)."""
         self.ensure_tables()
-        vs = self.near[min(t, self.horizon)].get(cell)
+        t = min(t, self.horizon)
+        memo = self._near[t]
+        vs = memo.get(cell)
+        if vs is None:
+            occ = self.occ[t]
+            x, y = cell
+            found = [v for dx in _SPAN for dy in _SPAN for v in occ.get((x + dx, y + dy), ())]
+            found.sort()
+            memo[cell] = vs = found
         if not vs:
             return None
         if exclude in vs:
@@ -152,13 +162,9 @@ class FleetIndex:
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 
-def _edit(table: dict, key: object, vid: str, add: bool, *, keep_sorted: bool = False) -> None:  # type: ignore[type-arg]
+def _edit(table: dict, key: object, vid: str, add: bool) -> None:  # type: ignore[type-arg]
     if add:
-        lst = table.setdefault(key, [])
-        if keep_sorted:
-            insort(lst, vid)
-        else:
-            lst.append(vid)
+        table.setdefault(key, []).append(vid)
     else:
         lst = table[key]
         lst.remove(vid)

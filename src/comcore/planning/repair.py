@@ -35,13 +35,14 @@ from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, holds
 from comcore.model.vessel import Vessel
-from comcore.planning.close_quarters import judge_plan, tracks_for
+from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.occupancy import FleetIndex
-from comcore.planning.problems import Problem, Situation, conflict_situation, earliest_problem, episode_situation
+from comcore.planning.problems import Problem, Situation, conflict_situation, episode_situation
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
+from comcore.planning.watch import ProblemWatch, judge_pair
 
 __all__ = ["Outcome", "repair"]
 
@@ -68,27 +69,29 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
     if shared is not None:
         return Outcome(paths, nodes, encounters, [shared], [])
     headings = {v.id: v.heading for v in scenario.vessels}
-    index = FleetIndex(scenario.at_goal, headings, paths)  # kept in step with `paths` by _record
+    index = FleetIndex(scenario.at_goal, headings, paths)  # kept in step with `paths` by _apply
+    watch = ProblemWatch(index)  # and the pairs' problems with the index
     splices_used = 0
     prioritised_done = False
     bound = max_iterations + len(vessels) + 2
     while len(nodes) < bound:
-        problem = earliest_problem(scenario, paths, certified, index.tracks)
+        problem = watch.earliest(certified)
         if problem is None:
             break
         local = None
         if splices_used < max_iterations and not (set(problem.vessels) & certified):
-            local = _paper_manoeuvre(scenario, vessels, paths, problem, certified, index)
+            local = _paper_manoeuvre(scenario, vessels, paths, problem, certified, index, watch)
         if local is not None:
-            splices_used += 1
-            _record(nodes, encounters, problem, local.encounter, local.splices, paths, index)
+            splices_used += 1  # the manoeuvre is already applied (it was tried in place)
+            _record(nodes, encounters, problem, local.encounter, local.splices)
             continue
         replanned = _replan_one(scenario, vessels, paths, problem, certified, index)
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
             splice = Splice(vid, 0, paths[vid], new_path)
-            _record(nodes, encounters, problem, encounter, (splice,), paths, index)
+            _apply((splice,), paths, index, watch)
+            _record(nodes, encounters, problem, encounter, (splice,))
             continue
         if prioritised_done:
             return _give_up(
@@ -100,18 +103,19 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
             return _give_up(
                 scenario, paths, nodes, encounters, problem, "no vessel order gives every vessel a safe plan"
             )
-        situation = _situation(scenario, paths, problem)
+        situation = _situation(index.tracks, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
-        _record(nodes, encounters, problem, encounter, splices, paths, index)
+        _apply(splices, paths, index, watch)
+        _record(nodes, encounters, problem, encounter, splices)
         certified = set(vessels)
     else:
-        problem = earliest_problem(scenario, paths, certified, index.tracks)
+        problem = watch.earliest(certified)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
     nodes.append(Node(len(nodes)))
     # With no vessel certified, the last sweep judged every pair and found no breach: nothing to report.
-    departures = _departures(scenario, paths) if certified else []
+    departures = _departures(watch) if certified else []
     return Outcome(paths, nodes, encounters, [], departures)
 
 
@@ -132,12 +136,16 @@ def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | 
     return None
 
 
-def _record(nodes, encounters, problem, encounter, splices, paths, index) -> None:  # type: ignore[no-untyped-def]
+def _record(nodes, encounters, problem, encounter, splices) -> None:  # type: ignore[no-untyped-def]
     nodes.append(Node(len(nodes), problem.as_conflict(), encounter, tuple(splices)))
     encounters.append(encounter)
+
+
+def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
     for s in splices:
         paths[s.vessel] = s.apply(paths[s.vessel])
         index.set(s.vessel, paths[s.vessel])
+        watch.update(s.vessel)
 
 
 def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) -> Outcome:  # type: ignore[no-untyped-def]
@@ -147,7 +155,7 @@ def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) 
         s = conflict_situation(tracks_for(scenario, paths), unsafe)
         conflict = unsafe
     else:
-        s = _situation(scenario, paths, problem)
+        s = _situation(tracks_for(scenario, paths), problem)
         conflict = problem.conflict or Conflict.close_quarters(
             problem.time, problem.cell, *problem.vessels, problem.describe()
         )
@@ -155,7 +163,9 @@ def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) 
     return Outcome(paths, nodes, encounters, [u], [])
 
 
-def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, index) -> Resolution | None:  # type: ignore[no-untyped-def]
+def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, index, watch) -> Resolution | None:  # type: ignore[no-untyped-def]
+    """The paper's manoeuvre for ``problem``, tried in place: kept (applied) if it moves the earliest
+    problem later, else undone and ``None``."""
     c = problem.conflict
     if c is None:
         return None
@@ -166,21 +176,21 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, inde
         outcome = r if isinstance(r, Resolution) else None
     if outcome is None:
         return None
-    trial = dict(paths)
-    for s in outcome.splices:
-        trial[s.vessel] = s.apply(trial[s.vessel])
-    tracks = dict(index.tracks)
-    for s in outcome.splices:
-        tracks[s.vessel] = Track(trial[s.vessel], vessels[s.vessel].heading, scenario.at_goal)
-    after = earliest_problem(scenario, trial, certified, tracks)
+    before = {s.vessel: paths[s.vessel] for s in outcome.splices}
+    _apply(outcome.splices, paths, index, watch)
+    after = watch.earliest(certified)
     if after is not None and after.key <= problem.key:
+        for vid, path in before.items():
+            paths[vid] = path
+            index.set(vid, path)
+            watch.update(vid)
         return None
     return outcome
 
 
-def _situation(scenario: Scenario, paths: Mapping[str, Path], problem: Problem) -> Situation:
+def _situation(tracks: Mapping[str, Track], problem: Problem) -> Situation:
     if problem.conflict is not None:
-        return conflict_situation(tracks_for(scenario, paths), problem.conflict)
+        return conflict_situation(tracks, problem.conflict)
     assert problem.episode is not None
     return episode_situation(problem.episode)
 
@@ -196,7 +206,7 @@ def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> 
 
 
 def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
-    situation = _situation(scenario, paths, problem)
+    situation = _situation(index.tracks, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
     best = None
     for vid in _candidates(situation, problem, certified):
@@ -302,9 +312,15 @@ def _encounter(
     )
 
 
-def _departures(scenario: Scenario, paths: Mapping[str, Path]) -> list[Departure]:
+def _departures(watch: ProblemWatch) -> list[Departure]:
+    """Every breach episode of the final plan (the judge's episodes, pair by pair from the watch)."""
+    tracks = watch.index.tracks
+    episodes = []
+    for (a, b), steps in watch.pairs():
+        episodes.extend(judge_pair(a, b, tracks[a], tracks[b], steps, first_only=False)[0])
+    episodes.sort(key=lambda e: (e.start, e.a, e.b))
     out = []
-    for ep in judge_plan(scenario, paths):
+    for ep in episodes:
         if ep.judged and not ep.compliant:
             t, rule, what = ep.breaches[0]
             out.append(

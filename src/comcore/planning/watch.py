@@ -1,0 +1,174 @@
+"""The earliest problem of a fleet's plan, kept up to date per plan change instead of re-swept.
+
+Every problem — a vertex or swap conflict, or a close-quarters breach — belongs to one
+pair of vessels, and a pair can only have one while the two are within close-quarters
+range (a vertex conflict shares a cell, a swap is between adjacent cells). So the watch
+keeps, for each pair that ever comes within range, the steps at which it does and the
+pair's earliest problem, computed from the two plans alone; the fleet's earliest problem
+is the least of the pairs', kept in a heap. Replacing one vessel's plan recomputes only
+the pairs of that vessel: the cost of a change is the length of the plan changed, not
+the size of the fleet.
+
+The answers are those of :func:`~comcore.planning.problems.earliest_problem` (the whole
+sweep), problem for problem: episodes are the maximal runs of in-range steps of a pair,
+judged by the courses on entering them, and at one step a vertex conflict comes first,
+then a breach, then a swap towards the next step (a property test holds the two
+together). The one place the sweep and the pairwise reading could differ — two vessels
+in one cell hiding one of them from the sweep at that step — never decides the answer:
+that step's vertex conflict comes before every breach from it on.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Set
+from heapq import heappop, heappush
+
+from comcore.model.conflict import Conflict
+from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
+from comcore.planning.occupancy import FleetIndex
+from comcore.planning.problems import Problem
+from comcore.planning.tracks import Track
+
+__all__ = ["ProblemWatch", "judge_pair"]
+
+_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
+Pair = tuple[str, str]
+
+
+class ProblemWatch:
+    """The problems of the plans held by a :class:`FleetIndex`, pair by pair.
+
+    Call :meth:`update` after every ``index.set(vid, ...)``.
+    """
+
+    def __init__(self, index: FleetIndex) -> None:
+        index.ensure_tables()
+        self.index = index
+        self.steps: dict[Pair, list[int]] = {}  # the in-range steps of each pair, ascending
+        self.partners: dict[str, set[str]] = {v: set() for v in index.tracks}
+        self.best: dict[Pair, Problem] = {}
+        self._version: dict[Pair, int] = {}
+        self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
+        for v in sorted(index.tracks):
+            self._scan(v, later_only=True)
+
+    def update(self, vid: str) -> None:
+        """Recompute the pairs of ``vid``, whose plan has just changed in the index."""
+        for w in self.partners.pop(vid, set()):
+            pair = (vid, w) if vid < w else (w, vid)
+            self.partners[w].discard(vid)
+            self.steps.pop(pair, None)
+            self.best.pop(pair, None)
+            self._version[pair] = self._version.get(pair, 0) + 1
+        self.partners[vid] = set()
+        if vid in self.index.tracks:
+            self._scan(vid, later_only=False)
+
+    def earliest(self, certified: Set[str]) -> Problem | None:
+        """The first problem in time among pairs with at least one uncertified vessel.
+
+        A pair found with both vessels certified is dropped for good: certification only
+        grows, and a certified vessel's plan no longer changes.
+        """
+        heap = self._heap
+        while heap:
+            _, pair, version = heap[0]
+            if self._version.get(pair) != version or (pair[0] in certified and pair[1] in certified):
+                heappop(heap)
+                continue
+            return self.best[pair]
+        return None
+
+    def pairs(self) -> Iterable[tuple[Pair, list[int]]]:
+        """Every pair that comes within range, with its in-range steps, in pair order."""
+        return sorted(self.steps.items())
+
+    def _scan(self, v: str, *, later_only: bool) -> None:
+        index = self.index
+        tr = index.tracks[v]
+        last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
+        found: dict[str, list[int]] = {}
+        occ = index.occ
+        for t in range(last + 1):
+            c = tr.cell(t)
+            if c is None:
+                continue
+            here = occ[t]
+            x, y = c
+            for dx in _SPAN:
+                for dy in _SPAN:
+                    ws = here.get((x + dx, y + dy))
+                    if ws:
+                        for w in ws:
+                            if w != v and (not later_only or w > v):
+                                found.setdefault(w, []).append(t)
+        tracks = index.tracks
+        for w, steps in found.items():
+            pair = (v, w) if v < w else (w, v)
+            self.partners[v].add(w)
+            self.partners.setdefault(w, set()).add(v)
+            self.steps[pair] = steps
+            version = self._version.get(pair, 0) + 1
+            self._version[pair] = version
+            _, problem = judge_pair(pair[0], pair[1], tracks[pair[0]], tracks[pair[1]], steps, first_only=True)
+            if problem is not None:
+                self.best[pair] = problem
+                heappush(self._heap, (_order(problem), pair, version))
+
+
+def _order(p: Problem) -> tuple:  # type: ignore[type-arg]
+    """The fleet-wide order of problems (that of the sweep): conflicts by their key, a breach at
+    ``t`` after the vertex conflicts at ``t`` and before the swaps towards ``t + 1``."""
+    if p.conflict is not None:
+        c = p.conflict
+        return (c.key[0], 0, c.key[1], c.key[2], c.key[3])
+    return (p.key[0], 1, p.key[2], p.key[3])
+
+
+def judge_pair(
+    a: str, b: str, ta: Track, tb: Track, steps: list[int], *, first_only: bool
+) -> tuple[list[Episode], Problem | None]:
+    """The close-quarters episodes of ``a < b`` over their in-range ``steps``, and the pair's
+    first problem. With ``first_only`` the walk stops at that problem."""
+    episodes: list[Episode] = []
+    first: Problem | None = None
+    ep: Episode | None = None
+    code = NOT_JUDGED
+    prev_t = -2
+    for t in steps:
+        ca, cb = ta.cell(t), tb.cell(t)
+        assert ca is not None and cb is not None
+        if ca == cb and first is None:
+            c = Conflict.vertex(t, ca, a, b)
+            first = Problem((c.key[0], 0, a, b), t, ca, (a, b), c.kind.value, conflict=c)
+            if first_only:
+                return episodes, first
+        entry = t != prev_t + 1
+        prev_t = t
+        if entry or ep is None:
+            code = entry_code(ta.course(t), tb.course(t), ta.under_way(t), tb.under_way(t))
+            ep = _new_episode(a, b, t, code)
+            episodes.append(ep)
+        ep.end = t
+        if code != NOT_JUDGED and ta.under_way(t) and tb.under_way(t):
+            ha0, hb0 = ta.course(ep.start), tb.course(ep.start)
+            assert ha0 is not None and hb0 is not None
+            if entry:
+                found = step_violations(code, ha0, hb0, None, ca, None, cb)
+            else:
+                found = step_violations(code, ha0, hb0, ta.cell(t - 1), ca, tb.cell(t - 1), cb)
+            for rule, what in found:
+                ep.breaches.append((t, rule, what))
+            if found and first is None:
+                rule, what = found[0]
+                cell = ta.path[min(t, ta.end)]
+                first = Problem((2 * t, 1, a, b), t, cell, (a, b), "close-quarters", episode=ep, rule=rule, what=what)
+                if first_only:
+                    return episodes, first
+        na, nb = ta.cell(t + 1), tb.cell(t + 1)
+        if first is None and na is not None and na != ca and na == cb and nb == ca:
+            c = Conflict.swap(t, a, ca, b, cb)
+            first = Problem((c.key[0], 0, a, b), t, c.cell, (a, b), c.kind.value, conflict=c)
+            if first_only:
+                return episodes, first
+    return episodes, first

@@ -1,0 +1,79 @@
+"""The pairwise problem watch must give the whole sweep's answer, before and after plan changes."""
+
+from types import SimpleNamespace
+
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
+
+from comcore.model import AtGoal, Heading
+from comcore.planning.close_quarters import judge_plan
+from comcore.planning.conflicts import iter_conflicts
+from comcore.planning.occupancy import FleetIndex
+from comcore.planning.problems import earliest_problem
+from comcore.planning.watch import ProblemWatch, judge_pair
+
+IDS = ("a", "b", "c", "d", "e")
+cells = st.tuples(st.integers(0, 5), st.integers(0, 5))
+moves = st.lists(st.sampled_from([(1, 0), (0, 1), (-1, 0), (0, -1), (0, 0)]), max_size=8)
+
+
+def walk(start, steps):
+    out = [start]
+    for dx, dy in steps:
+        out.append((out[-1][0] + dx, out[-1][1] + dy))
+    return tuple(out)
+
+
+paths = st.builds(walk, cells, moves)
+fleets = st.dictionaries(st.sampled_from(IDS), paths, min_size=2, max_size=5)
+
+
+def headings(fleet):
+    return {v: Heading(IDS.index(v) % 4) for v in fleet}
+
+
+def sweep_answer(at_goal, fleet, certified):
+    index = FleetIndex(at_goal, headings(fleet), fleet)
+    return earliest_problem(SimpleNamespace(at_goal=at_goal), fleet, certified, index.tracks)
+
+
+def certified_pairs_conflict_free(fleet, at_goal, certified):
+    return not any(set(c.vessels) <= certified for c in iter_conflicts(fleet, at_goal))
+
+
+@settings(max_examples=150, deadline=None)
+@given(fleets, st.sets(st.sampled_from(IDS)), st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]))
+def test_watch_equals_the_sweep(fleet, certified, at_goal):
+    assume(certified_pairs_conflict_free(fleet, at_goal, certified))
+    watch = ProblemWatch(FleetIndex(at_goal, headings(fleet), fleet))
+    assert watch.earliest(certified) == sweep_answer(at_goal, fleet, certified)
+
+
+@settings(max_examples=100, deadline=None)
+@given(fleets, st.lists(st.tuples(st.sampled_from(IDS), paths), min_size=1, max_size=4), st.sampled_from(list(AtGoal)))
+def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal):
+    index = FleetIndex(at_goal, headings({**fleet, **dict(changes)}), fleet)
+    watch = ProblemWatch(index)
+    current = dict(fleet)
+    for vid, path in changes:
+        current[vid] = path
+        index.set(vid, path)
+        watch.update(vid)
+        assert watch.earliest(set()) == sweep_answer(at_goal, current, set())
+
+
+@settings(max_examples=100, deadline=None)
+@given(fleets, st.sampled_from(list(AtGoal)))
+def test_pairwise_episodes_are_the_judges(fleet, at_goal):
+    assume(not any(True for _ in iter_conflicts(fleet, at_goal)))  # the judge is run on conflict-free plans
+    index = FleetIndex(at_goal, headings(fleet), fleet)
+    watch = ProblemWatch(index)
+    tracks = index.tracks
+    mine = []
+    for (a, b), steps in watch.pairs():
+        mine.extend(judge_pair(a, b, tracks[a], tracks[b], steps, first_only=False)[0])
+    mine.sort(key=lambda e: (e.start, e.a, e.b))
+    scenario = SimpleNamespace(
+        at_goal=at_goal, vessels=[SimpleNamespace(id=v, heading=h) for v, h in sorted(headings(fleet).items())]
+    )
+    assert mine == judge_plan(scenario, fleet)
