@@ -28,7 +28,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--show", type=int, default=5, help="list this many unsolved scenes")
     args = ap.parse_args()
-    solved = invalid = judged = compliant = 0
+    solved = invalid = judged = compliant = added = departures = 0
     times, unsolved = [], []
     total = 0
     for sc in transit_mix(args.scenes, args.seed):
@@ -44,6 +44,8 @@ def main() -> None:
             unsolved.append((sc.name, sol.unresolved[0].reason))
             continue
         solved += 1
+        added += sum(len(p) - len(sol.initial_paths[v]) for v, p in sol.paths.items())
+        departures += len(sol.departures)
         if validate_plan(sc, sol.paths, holds_allowed=True):
             invalid += 1
         eps = [e for e in judge_plan(sc, sol.paths) if e.judged]
@@ -52,6 +54,7 @@ def main() -> None:
     print(f"method={args.method} scenes={total} seed={args.seed}")
     print(f"solved {solved}/{total} = {100 * solved / total:.1f}%; invalid or unsafe among solved: {invalid}")
     print(f"close-quarters encounters judged {judged}, compliant {compliant} = {100 * compliant / max(judged, 1):.1f}%")
+    print(f"steps added {added}, Rule 2(b) departures reported {departures}")
     print(f"time per scene: median {1000 * statistics.median(times):.1f} ms, max {max(times):.2f} s")
     for name, why in unsolved[: args.show]:
         print(f"  unsolved {name}: {why}")

@@ -2,8 +2,8 @@
 
 Per step ``t``: which vessels are in each cell, which moves ``(from, to)`` they make
 between ``t`` and ``t + 1``, and which vessels are within close-quarters range of each
-cell (worked out on the first query of a cell and remembered until a vessel near it
-changes plan: a fleet on a large grid never pays for the cells nobody asks about).
+cell (from a coarse table of 4 × 4-cell zones: one entry per vessel and step, so that
+changing a plan costs its length, and a query looks at no more than four zones).
 Beyond the last step the index holds (``t > horizon``) the world is static: under
 ``stay`` the vessels are moored on their goals, under ``leave`` they are gone. Replacing
 one vessel's plan touches only that vessel's entries, so replanning vessel after vessel
@@ -22,7 +22,7 @@ from comcore.planning.tracks import Track
 
 __all__ = ["FleetIndex"]
 
-_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
+_ZONE = 2  # zones are 2**_ZONE cells a side: a close-quarters neighbourhood touches at most 2 x 2 of them
 _INF = float("inf")
 
 
@@ -40,7 +40,7 @@ class FleetIndex:
         self.horizon = 0  # steps 0..horizon are stored; later steps look like the horizon
         self.occ: list[dict[Cell, list[str]]] = [{}]
         self.moves: list[dict[tuple[Cell, Cell], list[str]]] = [{}]
-        self._near: list[dict[Cell, list[str]]] = [{}]  # remembered answers of near_of, per step
+        self.zones: list[dict[Cell, list[tuple[str, Cell]]]] = [{}]  # per step: zone -> (vessel, cell)
         self.visits: dict[Cell, dict[str, float]] = {}
         self._built = False  # the per-step tables are built on the first query, then kept up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
@@ -100,14 +100,14 @@ class FleetIndex:
         for _ in range(old + 1, horizon + 1):
             self.occ.append({})
             self.moves.append({})
-            self._near.append({})
+            self.zones.append({})
         self.horizon = horizon
         if self.stay:
             for vid in self._tabled:
                 self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
-        occ, moves, near = self.occ, self.moves, self._near
+        occ, moves, zones = self.occ, self.moves, self.zones
         for t in steps:
             c = track.cell(t)
             if c is None:
@@ -116,12 +116,7 @@ class FleetIndex:
             n = track.cell(t + 1)
             if n is not None and n != c:
                 _edit(moves[t], (c, n), vid, add)
-            nt = near[t]
-            if nt:
-                x, y = c
-                for dx in _SPAN:
-                    for dy in _SPAN:
-                        nt.pop((x + dx, y + dy), None)
+            _edit(zones[t], (c[0] >> _ZONE, c[1] >> _ZONE), (vid, c), add)
 
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
@@ -139,34 +134,39 @@ class FleetIndex:
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
-        """The vessels within close-quarters range of ``cell`` at ``t``, in id order (kept sorted)."""
+        """The vessels within close-quarters range of ``cell`` at ``t``, in id order."""
         self.ensure_tables()
-        t = min(t, self.horizon)
-        memo = self._near[t]
-        vs = memo.get(cell)
-        if vs is None:
-            occ = self.occ[t]
-            x, y = cell
-            found = [v for dx in _SPAN for dy in _SPAN for v in occ.get((x + dx, y + dy), ())]
-            found.sort()
-            memo[cell] = vs = found
-        if not vs:
+        zones = self.zones[t if t < self.horizon else self.horizon]
+        if not zones:
             return None
-        if exclude in vs:
-            vs = [v for v in vs if v != exclude]
-            return vs or None
-        return vs
+        x, y = cell
+        xs = range((x - CQ_RANGE) >> _ZONE, ((x + CQ_RANGE) >> _ZONE) + 1)
+        ys = range((y - CQ_RANGE) >> _ZONE, ((y + CQ_RANGE) >> _ZONE) + 1)
+        found = None
+        for zx in xs:
+            for zy in ys:
+                here = zones.get((zx, zy))
+                if here:
+                    for v, (cx, cy) in here:
+                        if v != exclude and -CQ_RANGE <= cx - x <= CQ_RANGE and -CQ_RANGE <= cy - y <= CQ_RANGE:
+                            if found is None:
+                                found = [v]
+                            else:
+                                found.append(v)
+        if found is not None and len(found) > 1:
+            found.sort()
+        return found
 
     def last_visit(self, cell: Cell, exclude: str | None) -> float:
         self.ensure_tables()
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 
-def _edit(table: dict, key: object, vid: str, add: bool) -> None:  # type: ignore[type-arg]
+def _edit(table: dict, key: object, item: object, add: bool) -> None:  # type: ignore[type-arg]
     if add:
-        table.setdefault(key, []).append(vid)
+        table.setdefault(key, []).append(item)
     else:
         lst = table[key]
-        lst.remove(vid)
+        lst.remove(item)
         if not lst:
             del table[key]

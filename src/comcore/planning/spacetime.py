@@ -14,10 +14,20 @@ change, reported). A move is refused when it would
 
 Under ``stay`` the goal is accepted only once no other vessel enters it again.
 
+The heuristic is the Manhattan distance to the goal — under ``stay``, or the wait
+until the goal is free if that is longer — and it is **weighted** (:data:`WEIGHT`):
+nodes are ordered by ``g + WEIGHT × h``, then the deeper first. Unweighted, a vessel
+whose every shortest plan is blocked near its goal (a crossing at the last steps)
+makes the search exhaust every equally short plan across open water before it tries a
+hold or a detour — hundreds of thousands of expansions on a 256 × 256 grid; weighted,
+it tries them near where the block is. The price is optimality: a plan found costs at
+most ``WEIGHT`` times the best one (the heuristic is consistent); measured on the
+300-scene transit suite, 2 % more steps added in all and the same compliance, for a
+search up to ten times faster on large grids (docs/bench.md).
+
 Termination and completeness: once every other vessel has arrived or left (step
 ``T_s``), the world no longer changes, so time is folded into ``min(t, T_s)`` and
-the state space is finite; a consistent heuristic (Manhattan) makes the first
-expansion of a state optimal. ``max_expansions`` bounds the work further.
+the state space is finite. ``max_expansions`` bounds the work further.
 """
 
 from __future__ import annotations
@@ -38,6 +48,8 @@ __all__ = ["SpaceTimePlanner", "PENALTY"]
 
 #: Cost, in steps, of one close-quarters breach in soft mode.
 PENALTY = 50
+#: Weight of the heuristic: plans cost at most this times the best (see the module docstring).
+WEIGHT = 1.25
 _FREE = 4
 _SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
@@ -70,12 +82,20 @@ class SpaceTimePlanner:
         self.t_static = self.index.t_static(exclude)
         cells = grid.width * grid.height
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
+        self.weight = WEIGHT
 
     @property
     def stay(self) -> bool:
         return self.at_goal is AtGoal.STAY
 
-    def plan(self, vessel: Vessel, prefix: Path, *, strict: bool = True) -> tuple[Path, int] | None:
+    def plan(
+        self,
+        vessel: Vessel,
+        prefix: Path,
+        *,
+        strict: bool = True,
+        max_expansions: int | None = None,
+    ) -> tuple[Path, int] | None:
         """The fastest plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal.
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
@@ -87,18 +107,25 @@ class SpaceTimePlanner:
         start_eps = self._episodes_along(own, t0) if course is not None else ()
         if prefix[-1] == goal and self._goal_ok(goal, t0):
             return prefix, 0
+        # Under `stay` the goal is taken only after the last visit of another vessel: the
+        # heuristic counts that wait too (consistent: it falls by at most one a step).
+        t_min = self.index.last_visit(goal, self.exclude) + 1 if self.stay else 0
+        tx, ty = goal
         # node: (cell, course, t, penalty, parent index)
         nodes: list[tuple[Cell, int, int, int, int]] = [
             (prefix[-1], _FREE if course is None else int(course), t0, 0, -1)
         ]
         eps_of = [start_eps]
-        heap = [(t0 + _manhattan(prefix[-1], goal), -t0, 0)]
+        h0 = max(_manhattan(prefix[-1], goal), t_min - t0)
+        w = self.weight
+        heap = [(t0 + w * h0, -t0, 0)]
         closed: set[tuple[Cell, int, int, Episodes]] = set()
         index, me = self.index, self.exclude
         index.ensure_tables()
         occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
         expansions = 0
-        while heap and expansions < self.max_expansions:
+        limit = max_expansions or self.max_expansions
+        while heap and expansions < limit:
             _, _, n = heappop(heap)
             cell, h, t, pen, _ = nodes[n]
             eps = eps_of[n]
@@ -136,7 +163,10 @@ class SpaceTimePlanner:
                 nodes.append((nxt, nh, t + 1, npen, n))
                 eps_of.append(new_eps)
                 g = t + 1 + npen
-                heappush(heap, (g + _manhattan(nxt, goal), -g, len(nodes) - 1))
+                hh = abs(nxt[0] - tx) + abs(nxt[1] - ty)
+                if t_min - t - 1 > hh:
+                    hh = t_min - t - 1
+                heappush(heap, (g + w * hh, -g, len(nodes) - 1))
         return None
 
     def _goal_ok(self, goal: Cell, t: int) -> bool:

@@ -24,14 +24,13 @@ from collections.abc import Iterable, Set
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Conflict
-from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
+from comcore.planning.close_quarters import NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
 __all__ = ["ProblemWatch", "judge_pair"]
 
-_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 Pair = tuple[str, str]
 
 
@@ -88,20 +87,16 @@ class ProblemWatch:
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         found: dict[str, list[int]] = {}
-        occ = index.occ
+        near_of = index.near_of
         for t in range(last + 1):
             c = tr.cell(t)
             if c is None:
                 continue
-            here = occ[t]
-            x, y = c
-            for dx in _SPAN:
-                for dy in _SPAN:
-                    ws = here.get((x + dx, y + dy))
-                    if ws:
-                        for w in ws:
-                            if w != v and (not later_only or w > v):
-                                found.setdefault(w, []).append(t)
+            ws = near_of(c, t, v)
+            if ws:
+                for w in ws:
+                    if not later_only or w > v:
+                        found.setdefault(w, []).append(t)
         tracks = index.tracks
         for w, steps in found.items():
             pair = (v, w) if v < w else (w, v)
