@@ -77,3 +77,31 @@ def test_pairwise_episodes_are_the_judges(fleet, at_goal):
         at_goal=at_goal, vessels=[SimpleNamespace(id=v, heading=h) for v, h in sorted(headings(fleet).items())]
     )
     assert mine == judge_plan(scenario, fleet)
+
+
+@settings(max_examples=100, deadline=None)
+@given(fleets, st.sampled_from(list(AtGoal)))
+def test_vectorised_first_look_equals_the_index_scan(fleet, at_goal):
+    index = FleetIndex(at_goal, headings(fleet), fleet)
+    fresh = ProblemWatch(index)  # vectorised
+    scanned = ProblemWatch(FleetIndex(at_goal, headings(fleet), fleet))
+    for v in sorted(fleet):  # recompute every pair through the index's tables
+        scanned.update(v)
+    assert dict(fresh.pairs()) == dict(scanned.pairs())
+    assert fresh.earliest(set()) == scanned.earliest(set())
+
+
+@settings(max_examples=100, deadline=None)
+@given(fleets, st.sampled_from(list(AtGoal)))
+def test_vectorised_and_plain_loops_agree(fleet, at_goal):
+    from comcore.planning import watch
+
+    tracks = FleetIndex(at_goal, headings(fleet), fleet).tracks
+    plain = watch.in_range_steps(tracks, at_goal is AtGoal.STAY)
+    saved = watch._SMALL
+    watch._SMALL = -1  # force the vectorised path
+    try:
+        vectorised = watch.in_range_steps(tracks, at_goal is AtGoal.STAY)
+    finally:
+        watch._SMALL = saved
+    assert vectorised == plain

@@ -234,7 +234,7 @@ def _replan(
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
-        found = planner.plan(vessel, own[: t_from + 1], strict=True)
+        found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry)
         if found is not None:
             return found
     return planner.plan(vessel, (vessel.start,), strict=False)

@@ -50,9 +50,12 @@ __all__ = ["SpaceTimePlanner", "PENALTY"]
 PENALTY = 50
 #: Weight of the heuristic: plans cost at most this times the best (see the module docstring).
 WEIGHT = 1.25
+#: How many times one search may check the rest of the current plan for resuming it.
+TAIL_CHECKS = 8
 _FREE = 4
 _SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
+_HEADING_OF = {d: h for h, d in enumerate(DELTAS)}
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
 
@@ -94,9 +97,19 @@ class SpaceTimePlanner:
         prefix: Path,
         *,
         strict: bool = True,
+        follow: Path | None = None,
+        after: int = 0,
         max_expansions: int | None = None,
     ) -> tuple[Path, int] | None:
         """The fastest plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal.
+
+        With ``follow`` (the vessel's current plan) the search may end early: on coming back
+        to a cell ``follow[k]`` with ``k > after`` on a course from which the rest of that
+        plan can be followed, it checks the rest — ``follow[k + 1:]``, later or earlier by
+        as many steps as the manoeuvre cost — against the others with the same rules as the
+        search (at most :data:`TAIL_CHECKS` times a search). If the rest is clear, the plan is
+        the manoeuvre and then the rest: a vessel resumes her course once clear instead of
+        the search planning anew all the way to the goal.
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
         """
@@ -125,6 +138,12 @@ class SpaceTimePlanner:
         occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
         expansions = 0
         limit = max_expansions or self.max_expansions
+        resume: dict[Cell, list[int]] = {}
+        if follow is not None:
+            for k in range(max(after, t0) + 1, len(follow) - 1):
+                resume.setdefault(follow[k], []).append(k)
+        checks = TAIL_CHECKS if resume else 0
+        blocked_to = after
         while heap and expansions < limit:
             _, _, n = heappop(heap)
             cell, h, t, pen, _ = nodes[n]
@@ -160,6 +179,18 @@ class SpaceTimePlanner:
                 if nxt == goal and nh != _FREE and self._goal_ok(goal, t + 1):
                     nodes.append((nxt, nh, t + 1, npen, n))
                     return self._path(nodes, len(nodes) - 1, prefix), npen // PENALTY
+                if checks and nh != _FREE and nxt in resume:
+                    assert follow is not None
+                    ks = [k for k in resume[nxt] if k > blocked_to]
+                    if ks:
+                        k = min(ks, key=lambda k: (abs(t + 1 - k), k))
+                        checks -= 1
+                        more, stop = self._tail_clear(new_eps, nxt, nh, t + 1, follow[k + 1 :], goal, strict)
+                        if stop < 0:
+                            nodes.append((nxt, nh, t + 1, npen, n))
+                            return self._path(nodes, len(nodes) - 1, prefix) + follow[k + 1 :], npen // PENALTY + more
+                        # Resuming before where the rest was blocked would meet the same block.
+                        blocked_to = max(blocked_to, k + stop)
                 nodes.append((nxt, nh, t + 1, npen, n))
                 eps_of.append(new_eps)
                 g = t + 1 + npen
@@ -168,6 +199,35 @@ class SpaceTimePlanner:
                     hh = t_min - t - 1
                 heappush(heap, (g + w * hh, -g, len(nodes) - 1))
         return None
+
+    def _tail_clear(
+        self, eps: Episodes, cell: Cell, h: int, t: int, tail: Path, goal: Cell, strict: bool
+    ) -> tuple[int, int]:
+        """``(breaches, -1)`` along ``tail`` followed from ``cell`` on course ``h`` at step ``t``,
+        or ``(0, j)`` if its ``j``-th move turns back, is blocked, or (strict) breaks a rule."""
+        index, me = self.index, self.exclude
+        occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
+        total = 0
+        for j, nxt in enumerate(tail):
+            if nxt == cell:
+                nh = h
+            else:
+                nh = _HEADING_OF[(nxt[0] - cell[0], nxt[1] - cell[1])]
+                if nh not in _MOVES[h]:
+                    return 0, j  # would turn back on the new course
+            vs = occ_tables[t + 1 if t + 1 < horizon else horizon].get(nxt)
+            if vs and (me not in vs or len(vs) > 1):
+                return 0, j
+            if nxt != cell:
+                vs = move_tables[t if t < horizon else horizon].get((nxt, cell))
+                if vs and (me not in vs or len(vs) > 1):
+                    return 0, j
+            eps, breaches = self._step(eps, cell, nh, nxt, t + 1)
+            if breaches and strict:
+                return 0, j
+            total += breaches
+            cell, h, t = nxt, nh, t + 1
+        return (total, -1) if self._goal_ok(goal, t) else (0, len(tail))
 
     def _goal_ok(self, goal: Cell, t: int) -> bool:
         return not self.stay or self.index.last_visit(goal, self.exclude) < t

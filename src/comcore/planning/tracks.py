@@ -21,10 +21,12 @@ plan the same way.
 from __future__ import annotations
 
 from comcore.model.conflict import Path
-from comcore.model.geometry import Cell, Heading
+from comcore.model.geometry import DELTAS, Cell, Heading
 from comcore.model.scenario import AtGoal
 
 __all__ = ["Track"]
+
+_COURSE = {d: Heading(i) for i, d in enumerate(DELTAS)}
 
 
 class Track:
@@ -36,12 +38,16 @@ class Track:
         self.path = path
         self.stay = at_goal is AtGoal.STAY
         self.end = len(path) - 1
-        first = next((Heading.between(a, b) for a, b in zip(path, path[1:], strict=False) if a != b), None)
-        cur = heading if heading is not None else first
         courses: list[Heading | None] = []
-        for t in range(len(path)):
-            if t and path[t] != path[t - 1]:
-                cur = Heading.between(path[t - 1], path[t])
+        cur = heading
+        px, py = path[0]
+        for x, y in path:
+            if x != px or y != py:
+                course = _COURSE.get((x - px, y - py))
+                cur = course if course is not None else Heading.between((px, py), (x, y))  # (raises)
+                if heading is None and courses and courses[0] is None:
+                    courses = [cur] * len(courses)  # before the first move: the first move's course
+                px, py = x, y
             courses.append(cur)
         self.courses = courses
 

@@ -20,11 +20,11 @@ that step's vertex conflict comes before every breach from it on.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Set
+from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Conflict
-from comcore.planning.close_quarters import NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
+from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
@@ -41,15 +41,16 @@ class ProblemWatch:
     """
 
     def __init__(self, index: FleetIndex) -> None:
-        index.ensure_tables()
         self.index = index
         self.steps: dict[Pair, list[int]] = {}  # the in-range steps of each pair, ascending
         self.partners: dict[str, set[str]] = {v: set() for v in index.tracks}
         self.best: dict[Pair, Problem] = {}
         self._version: dict[Pair, int] = {}
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
-        for v in sorted(index.tracks):
-            self._scan(v, later_only=True)
+        # The first look at the whole fleet is vectorised (and needs none of the index's
+        # tables, which a plan without conflicts never builds); changes then use the tables.
+        for pair, steps in in_range_steps(index.tracks, index.stay).items():
+            self._record(pair, steps)
 
     def update(self, vid: str) -> None:
         """Recompute the pairs of ``vid``, whose plan has just changed in the index."""
@@ -84,6 +85,7 @@ class ProblemWatch:
 
     def _scan(self, v: str, *, later_only: bool) -> None:
         index = self.index
+        index.ensure_tables()
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         found: dict[str, list[int]] = {}
@@ -97,18 +99,84 @@ class ProblemWatch:
                 for w in ws:
                     if not later_only or w > v:
                         found.setdefault(w, []).append(t)
-        tracks = index.tracks
         for w, steps in found.items():
-            pair = (v, w) if v < w else (w, v)
-            self.partners[v].add(w)
-            self.partners.setdefault(w, set()).add(v)
-            self.steps[pair] = steps
-            version = self._version.get(pair, 0) + 1
-            self._version[pair] = version
-            _, problem = judge_pair(pair[0], pair[1], tracks[pair[0]], tracks[pair[1]], steps, first_only=True)
-            if problem is not None:
-                self.best[pair] = problem
-                heappush(self._heap, (_order(problem), pair, version))
+            self._record((v, w) if v < w else (w, v), steps)
+
+    def _record(self, pair: Pair, steps: list[int]) -> None:
+        a, b = pair
+        tracks = self.index.tracks
+        self.partners[a].add(b)
+        self.partners.setdefault(b, set()).add(a)
+        self.steps[pair] = steps
+        version = self._version.get(pair, 0) + 1
+        self._version[pair] = version
+        _, problem = judge_pair(a, b, tracks[a], tracks[b], steps, first_only=True)
+        if problem is not None:
+            self.best[pair] = problem
+            heappush(self._heap, (_order(problem), pair, version))
+
+
+def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
+    """Every pair of vessels that come within close-quarters range, with the steps they do.
+
+    Vectorised: every (step, cell) of every plan goes into 4 × 4-cell zones, and each is
+    matched with those in its own zone and the four zones after it (so each pair of zones
+    once). Under ``stay`` a vessel is present on her goal up to the step after the last
+    vessel arrives (later, nothing changes)."""
+    ids = sorted(tracks)
+    if len(ids) < 2:
+        return {}
+    last = max(tracks[v].end for v in ids) + 1
+    if len(ids) * last <= _SMALL:
+        return _in_range_steps_small(tracks, ids, stay, last)
+    import numpy as np
+
+    rows = []
+    for i, v in enumerate(ids):
+        tr = tracks[v]
+        cells = np.asarray(tr.path, dtype=np.int64).reshape(-1, 2)
+        if stay:
+            cells = np.concatenate([cells, np.repeat(cells[-1:], last - tr.end, axis=0)])
+        n = len(cells)
+        rows.append(np.column_stack([np.arange(n), cells, np.full(n, i)]))
+    t, x, y, who = np.concatenate(rows).T
+    zx, zy = (x >> 2) + 1, (y >> 2) + 1  # zones, shifted so that a neighbour's index is never negative
+    nzy = int(zy.max()) + 2
+    nzx = int(zx.max()) + 2
+    key = (t * nzx + zx) * nzy + zy
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    found_t, found_a, found_b = [], [], []
+    for ox, oy in ((0, 0), (0, 1), (1, -1), (1, 0), (1, 1)):
+        q = key + ox * nzy + oy
+        lo = np.searchsorted(sorted_key, q, "left")
+        count = np.searchsorted(sorted_key, q, "right") - lo
+        total = int(count.sum())
+        if total == 0:
+            continue
+        src = np.repeat(np.arange(len(key)), count)
+        first = np.repeat(lo - (np.cumsum(count) - count), count)
+        dst = order[first + np.arange(total)]
+        ok = (np.abs(x[src] - x[dst]) <= CQ_RANGE) & (np.abs(y[src] - y[dst]) <= CQ_RANGE)
+        ok &= who[src] < who[dst] if (ox, oy) == (0, 0) else who[src] != who[dst]
+        src, dst = src[ok], dst[ok]
+        found_t.append(t[src])
+        found_a.append(np.minimum(who[src], who[dst]))
+        found_b.append(np.maximum(who[src], who[dst]))
+    if not found_t:
+        return {}
+    ts, a_s, b_s = np.concatenate(found_t), np.concatenate(found_a), np.concatenate(found_b)
+    if not len(ts):
+        return {}
+    pair_key = a_s * len(ids) + b_s
+    order = np.lexsort((ts, pair_key))
+    pair_key, ts = pair_key[order], ts[order]
+    cuts = np.flatnonzero(np.diff(pair_key)) + 1
+    out: dict[Pair, list[int]] = {}
+    for keys, steps in zip(np.split(pair_key, cuts), np.split(ts, cuts), strict=True):
+        a, b = divmod(int(keys[0]), len(ids))
+        out[(ids[a], ids[b])] = steps.tolist()
+    return out
 
 
 def _order(p: Problem) -> tuple:  # type: ignore[type-arg]
@@ -167,3 +235,23 @@ def judge_pair(
             if first_only:
                 return episodes, first
     return episodes, first
+
+
+_SMALL = 400  # vessel-steps below which plain loops beat the vectorised set-up
+
+
+def _in_range_steps_small(tracks: Mapping[str, Track], ids: list[str], stay: bool, last: int) -> dict[Pair, list[int]]:
+    plans = {v: tracks[v].path + (tracks[v].path[-1:] * (last - tracks[v].end) if stay else ()) for v in ids}
+    out: dict[Pair, list[int]] = {}
+    r = CQ_RANGE
+    for i, v in enumerate(ids):
+        pv = plans[v]
+        for w in ids[i + 1 :]:
+            steps = [
+                t
+                for t, (a, b) in enumerate(zip(pv, plans[w], strict=False))
+                if -r <= a[0] - b[0] <= r and -r <= a[1] - b[1] <= r
+            ]
+            if steps:
+                out[(v, w)] = steps
+    return out
