@@ -108,15 +108,25 @@ class FleetIndex:
 
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
         occ, moves, zones = self.occ, self.moves, self.zones
+        path, end, stay = track.path, track.end, track.stay
         for t in steps:
-            c = track.cell(t)
-            if c is None:
-                continue
-            _edit(occ[t], c, vid, add)
-            n = track.cell(t + 1)
-            if n is not None and n != c:
-                _edit(moves[t], (c, n), vid, add)
-            _edit(zones[t], (c[0] >> _ZONE, c[1] >> _ZONE), (vid, c), add)
+            if t < end:
+                c, n = path[t], path[t + 1]
+            elif t == end or stay:
+                c = n = path[end]
+            else:
+                continue  # left the area
+            zone = (c[0] >> _ZONE, c[1] >> _ZONE)
+            if add:
+                occ[t].setdefault(c, []).append(vid)
+                if n != c:
+                    moves[t].setdefault((c, n), []).append(vid)
+                zones[t].setdefault(zone, []).append((vid, c))
+            else:
+                _drop(occ[t], c, vid)
+                if n != c:
+                    _drop(moves[t], (c, n), vid)
+                _drop(zones[t], zone, (vid, c))
 
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
@@ -135,24 +145,25 @@ class FleetIndex:
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
         """The vessels within close-quarters range of ``cell`` at ``t``, in id order."""
-        self.ensure_tables()
+        if not self._built:
+            self.ensure_tables()
         zones = self.zones[t if t < self.horizon else self.horizon]
         if not zones:
             return None
+        keys = _ZONES_AROUND.get(cell)
+        if keys is None:
+            keys = _ZONES_AROUND[cell] = _zones_around(cell)
         x, y = cell
-        xs = range((x - CQ_RANGE) >> _ZONE, ((x + CQ_RANGE) >> _ZONE) + 1)
-        ys = range((y - CQ_RANGE) >> _ZONE, ((y + CQ_RANGE) >> _ZONE) + 1)
         found = None
-        for zx in xs:
-            for zy in ys:
-                here = zones.get((zx, zy))
-                if here:
-                    for v, (cx, cy) in here:
-                        if v != exclude and -CQ_RANGE <= cx - x <= CQ_RANGE and -CQ_RANGE <= cy - y <= CQ_RANGE:
-                            if found is None:
-                                found = [v]
-                            else:
-                                found.append(v)
+        for key in keys:
+            here = zones.get(key)
+            if here:
+                for v, (cx, cy) in here:
+                    if v != exclude and -CQ_RANGE <= cx - x <= CQ_RANGE and -CQ_RANGE <= cy - y <= CQ_RANGE:
+                        if found is None:
+                            found = [v]
+                        else:
+                            found.append(v)
         if found is not None and len(found) > 1:
             found.sort()
         return found
@@ -162,11 +173,18 @@ class FleetIndex:
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 
-def _edit(table: dict, key: object, item: object, add: bool) -> None:  # type: ignore[type-arg]
-    if add:
-        table.setdefault(key, []).append(item)
-    else:
-        lst = table[key]
-        lst.remove(item)
-        if not lst:
-            del table[key]
+def _drop(table: dict, key: object, item: object) -> None:  # type: ignore[type-arg]
+    lst = table[key]
+    lst.remove(item)
+    if not lst:
+        del table[key]
+
+
+_ZONES_AROUND: dict[Cell, tuple[Cell, ...]] = {}  # cell -> the zones its close-quarters range touches
+
+
+def _zones_around(cell: Cell) -> tuple[Cell, ...]:
+    x, y = cell
+    xs = range((x - CQ_RANGE) >> _ZONE, ((x + CQ_RANGE) >> _ZONE) + 1)
+    ys = range((y - CQ_RANGE) >> _ZONE, ((y + CQ_RANGE) >> _ZONE) + 1)
+    return tuple((zx, zy) for zx in xs for zy in ys)

@@ -264,8 +264,15 @@ class SpaceTimePlanner:
 
     def _episodes_along(self, own: Track, t_end: int) -> Episodes:
         """The open episodes at ``t_end`` of a fixed prefix (entry courses as the judge sees them)."""
+        # A step with no one in range closes every episode: walk only from the last such step.
+        near_of, first = self.index.near_of, 0
+        for s in range(t_end, -1, -1):
+            c = own.cell(s)
+            if c is not None and near_of(c, s, self.exclude) is None:
+                first = s + 1
+                break
         eps: Episodes = ()
-        for t in range(t_end + 1):
+        for t in range(first, t_end + 1):
             c = own.cell(t)
             h = own.course(t)
             if c is None or h is None:
