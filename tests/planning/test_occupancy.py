@@ -40,7 +40,8 @@ def tables(index: FleetIndex, horizon: int):
                 out.append((t, cell, nb, index.moving(cell, nb, t, None), index.moving(cell, nb, t, "c")))
         out.append(("static", index.t_static(None), index.t_static("a")))
     for cell in [(x, y) for x in range(6) for y in range(6)]:
-        out.append(("visit", cell, index.last_visit(cell, None), index.last_visit(cell, "d")))
+        if index.stay:
+            out.append(("visit", cell, index.last_visit(cell, None), index.last_visit(cell, "d")))
     return out
 
 

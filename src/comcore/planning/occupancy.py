@@ -1,7 +1,7 @@
 """A space-time occupancy index of the fleet's plans, updated per plan change, not rebuilt.
 
-Per step ``t``: which vessels are in each cell, which moves ``(from, to)`` they make
-between ``t`` and ``t + 1``, and which vessels are within close-quarters range of each
+Per step ``t``: which vessels are in each cell (a swap between ``t`` and ``t + 1`` is
+read from it and the plans), and which vessels are within close-quarters range of each
 cell (from a coarse table of 4 × 4-cell zones: one entry per vessel and step, so that
 changing a plan costs its length, and a query looks at no more than four zones).
 Beyond the last step the index holds (``t > horizon``) the world is static: under
@@ -39,7 +39,6 @@ class FleetIndex:
         self.ends: dict[str, int] = {}
         self.horizon = 0  # steps 0..horizon are stored; later steps look like the horizon
         self.occ: list[dict[Cell, list[str]]] = [{}]
-        self.moves: list[dict[tuple[Cell, Cell], list[str]]] = [{}]
         self.zones: list[dict[Cell, list[tuple[str, Cell]]]] = [{}]  # per step: zone -> (vessel, cell)
         self.visits: dict[Cell, dict[str, float]] = {}
         self._built = False  # the per-step tables are built on the first query, then kept up to date
@@ -69,12 +68,12 @@ class FleetIndex:
             self._extend(track.end + 1)
         self._entries(vid, track, range(self.horizon + 1), add=True)
         self._tabled.add(vid)
-        path = track.path
-        visits = self.visits
-        for t, c in enumerate(path):
-            d = visits.setdefault(c, {})
-            d[vid] = max(d.get(vid, -1), t)
-        if self.stay:
+        if self.stay:  # only `stay` asks when a cell is visited last (a goal is taken after that)
+            path = track.path
+            visits = self.visits
+            for t, c in enumerate(path):
+                d = visits.setdefault(c, {})
+                d[vid] = max(d.get(vid, -1), t)
             visits.setdefault(path[-1], {})[vid] = _INF
 
     def remove(self, vid: str) -> None:
@@ -84,8 +83,9 @@ class FleetIndex:
             return
         self._tabled.discard(vid)
         self._entries(vid, track, range(self.horizon + 1), add=False)
-        for c in set(track.path):
-            self.visits[c].pop(vid, None)
+        if self.stay:
+            for c in set(track.path):
+                self.visits[c].pop(vid, None)
 
     def ensure_tables(self) -> None:
         """Build the per-step tables now, if no query has yet."""
@@ -99,7 +99,6 @@ class FleetIndex:
         old = self.horizon
         for _ in range(old + 1, horizon + 1):
             self.occ.append({})
-            self.moves.append({})
             self.zones.append({})
         self.horizon = horizon
         if self.stay:
@@ -107,25 +106,21 @@ class FleetIndex:
                 self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
-        occ, moves, zones = self.occ, self.moves, self.zones
+        occ, zones = self.occ, self.zones
         path, end, stay = track.path, track.end, track.stay
         for t in steps:
-            if t < end:
-                c, n = path[t], path[t + 1]
-            elif t == end or stay:
-                c = n = path[end]
+            if t <= end:
+                c = path[t]
+            elif stay:
+                c = path[end]
             else:
                 continue  # left the area
             zone = (c[0] >> _ZONE, c[1] >> _ZONE)
             if add:
                 occ[t].setdefault(c, []).append(vid)
-                if n != c:
-                    moves[t].setdefault((c, n), []).append(vid)
                 zones[t].setdefault(zone, []).append((vid, c))
             else:
                 _drop(occ[t], c, vid)
-                if n != c:
-                    _drop(moves[t], (c, n), vid)
                 _drop(zones[t], zone, (vid, c))
 
     # -- queries, leaving one vessel out --------------------------------------------------
@@ -139,9 +134,10 @@ class FleetIndex:
         return bool(vs) and (exclude not in vs or len(vs) > 1)
 
     def moving(self, a: Cell, b: Cell, t: int, exclude: str | None) -> bool:
+        """Whether a vessel other than ``exclude`` moves from ``a`` to ``b`` between ``t`` and ``t + 1``."""
         self.ensure_tables()
-        vs = self.moves[min(t, self.horizon)].get((a, b))
-        return bool(vs) and (exclude not in vs or len(vs) > 1)
+        vs = self.occ[min(t, self.horizon)].get(a)
+        return a != b and bool(vs) and any(k != exclude and self.tracks[k].cell(t + 1) == b for k in vs)
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
         """The vessels within close-quarters range of ``cell`` at ``t``, in id order."""
@@ -169,6 +165,10 @@ class FleetIndex:
         return found
 
     def last_visit(self, cell: Cell, exclude: str | None) -> float:
+        """Under ``stay``: the last step a vessel other than ``exclude`` is in ``cell`` (infinite
+        on her goal), -1 if none. Only ``stay`` needs it, and only ``stay`` keeps the visits."""
+        if not self.stay:
+            raise ValueError("last_visit is kept only under at_goal: stay")
         self.ensure_tables()
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 

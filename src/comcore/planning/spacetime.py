@@ -135,7 +135,7 @@ class SpaceTimePlanner:
         closed: set[tuple[Cell, int, int, Episodes]] = set()
         index, me = self.index, self.exclude
         index.ensure_tables()
-        occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
+        occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
         limit = max_expansions or self.max_expansions
         resume: dict[Cell, list[int]] = {}
@@ -155,7 +155,7 @@ class SpaceTimePlanner:
             expansions += 1
             # The index's tables, looked up inline (this loop is the planner's hot path).
             occ_next = occ_tables[t + 1 if t + 1 < horizon else horizon]
-            moves_now = move_tables[t if t < horizon else horizon]
+            occ_now = occ_tables[t if t < horizon else horizon]
             options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
             options.append((h, cell))  # hold: slow down, keep the course
             for nh, nxt in options:
@@ -165,8 +165,8 @@ class SpaceTimePlanner:
                 if vs and (me not in vs or len(vs) > 1):
                     continue  # another vessel is there
                 if nxt != cell:
-                    vs = moves_now.get((nxt, cell))
-                    if vs and (me not in vs or len(vs) > 1):
+                    vs = occ_now.get(nxt)
+                    if vs and any(k != me and tracks[k].cell(t + 1) == cell for k in vs):
                         continue  # a swap: the hulls would pass through each other
                 if nh == _FREE:  # holding before a first move: course still open
                     new_eps: Episodes = ()
@@ -206,7 +206,7 @@ class SpaceTimePlanner:
         """``(breaches, -1)`` along ``tail`` followed from ``cell`` on course ``h`` at step ``t``,
         or ``(0, j)`` if its ``j``-th move turns back, is blocked, or (strict) breaks a rule."""
         index, me = self.index, self.exclude
-        occ_tables, move_tables, horizon = index.occ, index.moves, index.horizon
+        occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         total = 0
         for j, nxt in enumerate(tail):
             if nxt == cell:
@@ -219,8 +219,8 @@ class SpaceTimePlanner:
             if vs and (me not in vs or len(vs) > 1):
                 return 0, j
             if nxt != cell:
-                vs = move_tables[t if t < horizon else horizon].get((nxt, cell))
-                if vs and (me not in vs or len(vs) > 1):
+                vs = occ_tables[t if t < horizon else horizon].get(nxt)
+                if vs and any(k != me and tracks[k].cell(t + 1) == cell for k in vs):
                     return 0, j
             eps, breaches = self._step(eps, cell, nh, nxt, t + 1)
             if breaches and strict:
