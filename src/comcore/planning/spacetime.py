@@ -237,29 +237,28 @@ class SpaceTimePlanner:
         near = self.index.near_of(nxt, t, self.exclude)
         if near is None:
             return (), 0
-        active = {e[0]: e for e in eps}
+        tracks = self.index.tracks
+        active = {e[0]: e for e in eps} if eps else None
         out = []
         breaches = 0
         for k in near:
-            tr = self.index.tracks[k]
-            e = active.get(k)
-            under_way = tr.under_way(t)
+            tr = tracks[k]
+            end = tr.end
+            under_way = 0 < end and t <= end  # Track.under_way, inline (hot path)
+            e = active.get(k) if active else None
             if e is None:
-                hk = tr.course(t)
+                hk = tr.courses[t if t < end else end]
                 e = (k, entry_code(h, hk, True, under_way), h, 0 if hk is None else int(hk))
-                entry = True
-            else:
-                entry = False
-            out.append(e)
-            if e[1] == NOT_JUDGED or not under_way:
+                out.append(e)
+                if e[1] != NOT_JUDGED and under_way:
+                    breaches += len(step_violations(e[1], e[2], e[3], None, nxt, None, tr.path[t]))
                 continue
-            kc = tr.cell(t)
-            assert kc is not None
-            if entry:
-                breaches += len(step_violations(e[1], e[2], e[3], None, nxt, None, kc))
-            else:
-                breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, tr.cell(t - 1), kc))
-        out.sort()
+            out.append(e)
+            if e[1] != NOT_JUDGED and under_way:
+                path = tr.path
+                breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
+        if len(out) > 1:
+            out.sort()
         return tuple(out), breaches
 
     def _episodes_along(self, own: Track, t_end: int) -> Episodes:
