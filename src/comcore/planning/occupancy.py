@@ -41,6 +41,7 @@ class FleetIndex:
         self.occ: list[dict[Cell, list[str]]] = [{}]
         self.zones: list[dict[Cell, list[tuple[str, Cell]]]] = [{}]  # per step: zone -> (vessel, cell)
         self.visits: dict[Cell, dict[str, float]] = {}
+        self.version = 0  # counts the changes, so that answers remembered elsewhere can be dropped
         self._built = False  # the per-step tables are built on the first query, then kept up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
         for vid in sorted(paths or {}):
@@ -55,6 +56,7 @@ class FleetIndex:
     # -- updates ----------------------------------------------------------------------------
     def set(self, vid: str, path: Path) -> None:
         """Add ``vid``'s plan, or replace it."""
+        self.version += 1
         if vid in self.tracks:
             self.remove(vid)
         track = Track(path, self.headings.get(vid), self.at_goal)
@@ -77,6 +79,7 @@ class FleetIndex:
             visits.setdefault(path[-1], {})[vid] = _INF
 
     def remove(self, vid: str) -> None:
+        self.version += 1
         track = self.tracks.pop(vid)
         del self.ends[vid]
         if vid not in self._tabled:

@@ -86,6 +86,8 @@ class SpaceTimePlanner:
         cells = grid.width * grid.height
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
         self.weight = WEIGHT
+        self._near_memo: dict[tuple[Cell, int], list[str] | None] = {}  # near_of answers at index version:
+        self._memo_version = self.index.version
 
     @property
     def stay(self) -> bool:
@@ -114,6 +116,9 @@ class SpaceTimePlanner:
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
         """
         grid, goal = self.grid, vessel.goal
+        if self._memo_version != self.index.version:
+            self._near_memo.clear()
+            self._memo_version = self.index.version
         t0 = len(prefix) - 1
         own = Track(prefix, vessel.heading, self.at_goal)
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
@@ -234,7 +239,11 @@ class SpaceTimePlanner:
 
     def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int) -> tuple[Episodes, int]:
         """The episodes open after moving ``cell -> nxt`` on course ``h`` at step ``t``, and the breaches."""
-        near = self.index.near_of(nxt, t, self.exclude)
+        key = (nxt, t)
+        memo = self._near_memo
+        near = memo.get(key, False)
+        if near is False:
+            near = memo[key] = self.index.near_of(nxt, t, self.exclude)
         if near is None:
             return (), 0
         tracks = self.index.tracks
