@@ -49,3 +49,41 @@ def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
     md = (tmp_path / "bench.md").read_text()
     assert "relaxed" in md and "| peers | random-8-n4 | lacam |" in md
     assert (tmp_path / "bench.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def _row(suite, solver, vessels, total, **more):
+    return {
+        "suite": suite,
+        "instance": f"{suite}-{vessels}",
+        "solver": solver,
+        "vessels": vessels,
+        "side": 32,
+        "land": 0.0,
+        "solved": total is not None,
+        "total_s": total,
+        **more,
+    }
+
+
+def test_targets_are_worked_out_from_the_rows():
+    rows = [
+        _row("peers", "comcore", 100, 0.04),
+        _row("peers", "lacam", 100, 0.4),
+        _row("paper", "comcore", 2, 0.0004),
+        _row("paper", "comcore", 10, 0.002),
+        _row(
+            "scaling", "comcore", 2, 0.001, phase1_s=0.0006, phase2_s=0.0004, iterations=0, peak_mb=0.1, path_cells=20
+        ),
+        _row("scaling", "comcore", 10, 0.01, phase1_s=0.004, phase2_s=0.006, iterations=3, peak_mb=1.0, path_cells=400),
+    ]
+    verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
+    assert verdicts["100 vessels, empty 32×32, random, stay"] == "met"  # 0.04 <= 0.4 / 8
+    assert verdicts["phase 2 ≤ phase 1 on sparse traffic (transit, ≤ 10 vessels)"] == "not met"
+    assert verdicts["the paper's 7×7 scenes under 1 ms in-process"] == "not met"
+    rows[0]["total_s"] = 0.06  # now slower than 1/8 of lacam
+    rows[3]["total_s"] = 0.0009
+    rows[5]["phase2_s"] = 0.003
+    verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
+    assert verdicts["100 vessels, empty 32×32, random, stay"] == "not met"
+    assert verdicts["phase 2 ≤ phase 1 on sparse traffic (transit, ≤ 10 vessels)"] == "met"
+    assert verdicts["the paper's 7×7 scenes under 1 ms in-process"] == "met"
