@@ -105,3 +105,17 @@ def test_vectorised_and_plain_loops_agree(fleet, at_goal):
     finally:
         watch._SMALL = saved
     assert vectorised == plain
+
+
+@settings(max_examples=200, deadline=None)
+@given(fleets, st.sampled_from(list(AtGoal)), st.booleans())
+def test_vectorised_conflict_test_agrees_with_the_scan(fleet, at_goal, vectorised):
+    from comcore.planning import conflicts
+
+    saved = conflicts._SMALL
+    conflicts._SMALL = -1 if vectorised else saved
+    try:
+        found = conflicts.has_conflict(fleet, at_goal)
+    finally:
+        conflicts._SMALL = saved
+    assert found == (conflicts.earliest_conflict(fleet, at_goal) is not None)

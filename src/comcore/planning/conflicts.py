@@ -20,7 +20,7 @@ from comcore.model.conflict import Conflict, Path
 from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal
 
-__all__ = ["earliest_conflict", "iter_conflicts", "position"]
+__all__ = ["earliest_conflict", "iter_conflicts", "position", "has_conflict"]
 
 
 def position(path: Path, t: int, at_goal: AtGoal = AtGoal.LEAVE) -> Cell | None:
@@ -61,3 +61,50 @@ def _swaps(paths: Mapping[str, Path], ids: list[str], t: int, at_goal: AtGoal) -
 def earliest_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE) -> Conflict | None:
     """The first conflict in time, or ``None`` when the plans are conflict-free."""
     return next(iter_conflicts(paths, at_goal), None)
+
+
+_SMALL = 400  # vessel-steps below which the plain scan is quicker than setting up arrays
+
+
+def has_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE) -> bool:
+    """Whether :func:`iter_conflicts` would yield anything — vectorised for large plans (a plan
+    without conflict is the common case, and then nothing needs listing)."""
+    horizon = max((len(p) for p in paths.values()), default=0)
+    cells = sum(len(p) for p in paths.values()) if at_goal is AtGoal.LEAVE else horizon * len(paths)
+    if cells <= _SMALL:
+        return earliest_conflict(paths, at_goal) is not None
+    import numpy as np
+
+    stay = at_goal is AtGoal.STAY
+    ts, xs, ys, moves = [], [], [], []
+    for path in paths.values():
+        p = np.asarray(path, dtype=np.int64).reshape(-1, 2)
+        if stay and len(p) < horizon:
+            p = np.concatenate([p, np.repeat(p[-1:], horizon - len(p), axis=0)])
+        ts.append(np.arange(len(p)))
+        xs.append(p[:, 0])
+        ys.append(p[:, 1])
+    t, x, y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
+    x0, y0 = x.min(), y.min()
+    span_y = int(y.max() - y0) + 1
+    n_cells = (int(x.max() - x0) + 1) * span_y
+    if n_cells * n_cells * (horizon + 1) >= 2**62:  # too wide to encode: scan
+        return earliest_conflict(paths, at_goal) is not None
+    cell = (x - x0) * span_y + (y - y0)
+    _, counts = np.unique(t * n_cells + cell, return_counts=True)
+    if (counts > 1).any():
+        return True
+    start = 0
+    for seq in ts:  # moves (t, from, to) within each vessel's rows
+        n = len(seq)
+        a, b = cell[start : start + n - 1], cell[start + 1 : start + n]
+        moving = a != b
+        moves.append(((seq[:-1] * n_cells + a) * n_cells + b)[moving])
+        moves.append(-(((seq[:-1] * n_cells + b) * n_cells + a)[moving]) - 1)  # the reverse move, marked
+        start += n
+    if not moves:
+        return False
+    keys = np.concatenate(moves)
+    forward = keys[keys >= 0]
+    backward = -keys[keys < 0] - 1
+    return bool(np.isin(forward, backward).any())

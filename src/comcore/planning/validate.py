@@ -25,7 +25,7 @@ from comcore.model.conflict import ConflictKind, Path
 from comcore.model.geometry import Heading
 from comcore.model.scenario import Scenario
 from comcore.model.vessel import Vessel
-from comcore.planning.conflicts import iter_conflicts
+from comcore.planning.conflicts import has_conflict, iter_conflicts
 
 __all__ = ["Violation", "validate_plan", "motion_violations"]
 
@@ -68,7 +68,7 @@ def validate_plan(
         out.extend(
             motion_violations(vessel, path, holds_allowed=holds_allowed, reported=reported.get(vessel.id, set()))
         )
-    if not any(v.kind in ("missing", "unknown") for v in out):
+    if not any(v.kind in ("missing", "unknown") for v in out) and has_conflict(paths, scenario.at_goal):
         for c in iter_conflicts(paths, scenario.at_goal):
             kind = "swap" if c.kind is ConflictKind.SWAP else "vertex"
             out.append(Violation(kind, c.vessels, c.time, f"conflict: {c.describe()}"))
@@ -116,6 +116,8 @@ def motion_violations(
     out = []
     last: Heading | None = vessel.heading
     vid = vessel.id
+    if _moves_keep_the_rule(path, None if last is None else int(last), holds_allowed, reported):
+        return out
     for t in range(1, len(path)):
         a, b = path[t - 1], path[t]
         if a == b:
@@ -136,3 +138,22 @@ def motion_violations(
             )
         last = heading
     return out
+
+
+_HEADING_OF = {(0, 1): 0, (1, 0): 1, (0, -1): 2, (-1, 0): 3}
+
+
+def _moves_keep_the_rule(path: Path, last: int | None, holds_allowed: bool, reported: AbstractSet[int]) -> bool:
+    """A quick pass in plain ints: True when ``path`` has no jump, reversal or unreported hold
+    (the common case; the full pass then has nothing to say)."""
+    px, py = path[0]
+    for t, (x, y) in enumerate(path):
+        if x == px and y == py:
+            if t and not holds_allowed and t not in reported:
+                return False
+            continue
+        h = _HEADING_OF.get((x - px, y - py))
+        if h is None or (last is not None and (h - last) % 4 == 2):
+            return False
+        last, px, py = h, x, y
+    return True
