@@ -28,7 +28,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--show", type=int, default=5, help="list this many unsolved scenes")
     args = ap.parse_args()
-    solved = invalid = judged = compliant = added = departures = 0
+    solved = invalid = judged = compliant = added = departures = planned = 0
     times, unsolved = [], []
     total = 0
     for sc in transit_mix(args.scenes, args.seed):
@@ -46,6 +46,7 @@ def main() -> None:
         solved += 1
         added += sum(len(p) - len(sol.initial_paths[v]) for v, p in sol.paths.items())
         departures += len(sol.departures)
+        planned += sum(len(p) - 1 for p in sol.initial_paths.values())
         if validate_plan(sc, sol.paths, holds_allowed=True):
             invalid += 1
         eps = [e for e in judge_plan(sc, sol.paths) if e.judged]
@@ -54,7 +55,10 @@ def main() -> None:
     print(f"method={args.method} scenes={total} seed={args.seed}")
     print(f"solved {solved}/{total} = {100 * solved / total:.1f}%; invalid or unsafe among solved: {invalid}")
     print(f"close-quarters encounters judged {judged}, compliant {compliant} = {100 * compliant / max(judged, 1):.1f}%")
-    print(f"steps added {added}, Rule 2(b) departures reported {departures}")
+    print(
+        f"steps added {added} ({100 * added / max(planned, 1):.2f} % of the phase-1 steps), "
+        f"Rule 2(b) departures reported {departures}"
+    )
     print(f"time per scene: median {1000 * statistics.median(times):.1f} ms, max {max(times):.2f} s")
     for name, why in unsolved[: args.show]:
         print(f"  unsolved {name}: {why}")

@@ -21,9 +21,10 @@ whose every shortest plan is blocked near its goal (a crossing at the last steps
 makes the search exhaust every equally short plan across open water before it tries a
 hold or a detour — hundreds of thousands of expansions on a 256 × 256 grid; weighted,
 it tries them near where the block is. The price is optimality: a plan found costs at
-most ``WEIGHT`` times the best one (the heuristic is consistent); measured on the
-300-scene transit suite, 2 % more steps added in all and the same compliance, for a
-search up to ten times faster on large grids (docs/bench.md).
+most ``WEIGHT`` times the best one (the heuristic is consistent). Measured on the
+300-scene transit suite (``benchmarks/transit_suite.py``), against the unweighted search:
+steps added 19.0 % → 20.8 % of the phase-1 steps (resuming plans included), compliance
+98.4 % → 98.3 %, for a search up to ten times faster on large grids (docs/bench.md).
 
 Termination and completeness: once every other vessel has arrived or left (step
 ``T_s``), the world no longer changes, so time is folded into ``min(t, T_s)`` and
@@ -49,7 +50,7 @@ __all__ = ["SpaceTimePlanner", "PENALTY"]
 #: Cost, in steps, of one close-quarters breach in soft mode.
 PENALTY = 50
 #: Weight of the heuristic: plans cost at most this times the best (see the module docstring).
-WEIGHT = 1.25
+WEIGHT = 1.5
 #: How many times one search may check the rest of the current plan for resuming it.
 TAIL_CHECKS = 8
 _FREE = 4
