@@ -134,7 +134,7 @@ class SpaceTimePlanner:
         nodes: list[tuple[Cell, int, int, int, int]] = [
             (prefix[-1], _FREE if course is None else int(course), t0, 0, -1)
         ]
-        eps_of = [start_eps]
+        eps_of: list[Episodes | None] = [start_eps]
         h0 = max(_manhattan(prefix[-1], goal), t_min - t0)
         w = self.weight
         heap = [(t0 + w * h0, -t0, 0)]
@@ -152,8 +152,13 @@ class SpaceTimePlanner:
         blocked_to = after
         while heap and expansions < limit:
             _, _, n = heappop(heap)
-            cell, h, t, pen, _ = nodes[n]
+            cell, h, t, pen, parent = nodes[n]
             eps = eps_of[n]
+            if eps is None:  # a move whose rules were left until now (strict mode): judge it
+                eps, breaches = self._step(eps_of[parent], nodes[parent][0], h, cell, t)
+                if breaches:
+                    continue
+                eps_of[n] = eps
             key = (cell, h, min(t, self.t_static), eps if t < self.t_static else ())
             if key in closed:
                 continue
@@ -174,13 +179,17 @@ class SpaceTimePlanner:
                     vs = occ_now.get(nxt)
                     if vs and any(k != me and tracks[k].cell(t + 1) == cell for k in vs):
                         continue  # a swap: the hulls would pass through each other
+                new_eps: Episodes | None
                 if nh == _FREE:  # holding before a first move: course still open
-                    new_eps: Episodes = ()
-                    breaches = 0
-                else:
+                    new_eps, breaches = (), 0
+                elif not strict or nxt == goal or (checks and nxt in resume):
                     new_eps, breaches = self._step(eps, cell, nh, nxt, t + 1)
                     if breaches and strict:
                         continue
+                else:
+                    # Strict: a breach only removes the move, so judging it waits until the node
+                    # is expanded — most are never (the order of the search is the same).
+                    new_eps, breaches = None, 0
                 npen = pen + PENALTY * breaches
                 if nxt == goal and nh != _FREE and self._goal_ok(goal, t + 1):
                     nodes.append((nxt, nh, t + 1, npen, n))
@@ -191,6 +200,7 @@ class SpaceTimePlanner:
                     if ks:
                         k = min(ks, key=lambda k: (abs(t + 1 - k), k))
                         checks -= 1
+                        assert new_eps is not None
                         more, stop = self._tail_clear(new_eps, nxt, nh, t + 1, follow[k + 1 :], goal, strict)
                         if stop < 0:
                             nodes.append((nxt, nh, t + 1, npen, n))
