@@ -66,9 +66,10 @@ def entry_code(ha: int | None, hb: int | None, a_under_way: bool, b_under_way: b
     return NOT_JUDGED  # same course: overtaking, judged elsewhere
 
 
-def _dot(d: Cell, h: int) -> int:
-    ux, uy = DELTAS[h]
-    return d[0] * ux + d[1] * uy
+_STARBOARD = (("14", "starboard"),)
+_AHEAD = (("15", "ahead"),)
+_OFF = (("17", "stand-on"),)
+_AHEAD_AND_OFF = _AHEAD + _OFF
 
 
 def step_violations(
@@ -85,28 +86,31 @@ def step_violations(
     ``a_prev``/``b_prev`` are ``None`` at the step the episode is entered. The
     vessels are both under way (the caller checks).
     """
+    # Plain arithmetic (this runs for every move the space-time planner weighs): with (ux, uy)
+    # a course, the distance ahead of d is d·u and to port d·(-uy, ux), to starboard d·(uy, -ux).
     if code == HEAD_ON:
-        d = (b_now[0] - a_now[0], b_now[1] - a_now[1])
-        s, c = _dot(d, ha0), _dot(d, (ha0 + 3) % 4)
+        ux, uy = DELTAS[ha0]
+        dx, dy = b_now[0] - a_now[0], b_now[1] - a_now[1]
+        s, c = dx * ux + dy * uy, dy * ux - dx * uy
         if a_prev is None or b_prev is None:
-            return (("14", "starboard"),) if s == 0 and c <= 0 else ()
-        dp = (b_prev[0] - a_prev[0], b_prev[1] - a_prev[1])
-        sp, cp = _dot(dp, ha0), _dot(dp, (ha0 + 3) % 4)
+            return _STARBOARD if s == 0 and c <= 0 else ()
+        px, py = b_prev[0] - a_prev[0], b_prev[1] - a_prev[1]
+        sp, cp = px * ux + py * uy, py * ux - px * uy
         if sp > 0 and s <= 0 and (c <= 0 or (s < 0 and cp <= 0)):
-            return (("14", "starboard"),)
+            return _STARBOARD
         return ()
-    if code in (A_GIVES_WAY, B_GIVES_WAY):
+    if code == A_GIVES_WAY or code == B_GIVES_WAY:
         if code == A_GIVES_WAY:
             g_now, s_prev, s_now, hs0 = a_now, b_prev, b_now, hb0
         else:
             g_now, s_prev, s_now, hs0 = b_now, a_prev, a_now, ha0
-        out = []
-        d = (g_now[0] - s_now[0], g_now[1] - s_now[1])
-        if _dot(d, (hs0 + 1) % 4) == 0 and _dot(d, hs0) > 0:
-            out.append(("15", "ahead"))
-        if s_prev is not None and (s_now[0] - s_prev[0], s_now[1] - s_prev[1]) != DELTAS[hs0]:
-            out.append(("17", "stand-on"))
-        return tuple(out)
+        ux, uy = DELTAS[hs0]
+        dx, dy = g_now[0] - s_now[0], g_now[1] - s_now[1]
+        ahead = dx * uy - dy * ux == 0 and dx * ux + dy * uy > 0
+        off = s_prev is not None and (s_now[0] - s_prev[0] != ux or s_now[1] - s_prev[1] != uy)
+        if ahead:
+            return _AHEAD_AND_OFF if off else _AHEAD
+        return _OFF if off else ()
     return ()
 
 
