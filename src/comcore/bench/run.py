@@ -228,6 +228,11 @@ def run_bench(
     out = Path(out_dir)
     rows: list[dict[str, Any]] = []
     peer_names: tuple[str, ...] = ()
+    # Imported here, once: the forked children inherit them, so no import is timed as solving.
+    import numpy  # noqa: F401
+
+    import comcore.planning.solver  # noqa: F401
+
     if peers:
         try:
             import pymapf  # noqa: F401
