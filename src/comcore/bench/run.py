@@ -11,8 +11,9 @@ Suites:
 - **movingai** — the standard MovingAI maps and scenarios, first k agents, ``stay``;
 - **paper** — the paper's 7 × 7 scenes shipped with comcore.
 
-A solve that takes under 50 ms is repeated (up to 20 times, half a second in all) and the
-best run is kept: small timings are otherwise mostly noise. ``bench.md`` opens with the
+A solve that takes under half a second is repeated (up to 20 times, a second in all) and
+the best run is kept: the first run in a fresh process is cold, and small timings are
+otherwise mostly noise. ``bench.md`` opens with the
 issue's targets, each worked out from the rows of the same run.
 
 Each run happens in a forked child (so a slow instance is stopped at the time limit and
@@ -154,7 +155,7 @@ def _ours(inst: Instance, queue: Any) -> None:
         sol = solve(sc)
         total = time.perf_counter() - t0
         spent, runs = total, 1
-        while total < 0.05 and runs < 20 and spent < 0.5:  # small: best of several runs
+        while total < 0.5 and runs < 20 and spent < 1.0:  # short: best of several runs (the first is cold)
             t0 = time.perf_counter()
             again = solve(sc)
             took = time.perf_counter() - t0
