@@ -32,6 +32,8 @@ def test_a_peer_plan_is_checked_by_our_validator():
     result = run_peer("lacam", sc, time_limit=30)
     assert result["solved"] and result["conflict_free"]
     assert result["motion_valid"] in (True, False)  # peers may wait and reverse: a relaxation of our rules
+    shortest = sum(abs(v.start[0] - v.goal[0]) + abs(v.start[1] - v.goal[1]) + 1 for v in sc.vessels)
+    assert shortest <= result["path_cells"] < 3 * shortest and "steps_added" not in result
 
 
 def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):

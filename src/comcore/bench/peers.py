@@ -46,6 +46,14 @@ def run_peer(name: str, scenario: Scenario, time_limit: float) -> dict[str, Any]
         "total_s": elapsed,
         "conflict_free": not conflicts,
         "motion_valid": not problems,
-        "steps_added": sum(len(p) - 1 for p in paths.values()),
+        # Comparable with comcore's path cells: a peer's trailing waits on the goal are dropped.
+        "path_cells": sum(len(_without_final_waits(p)) for p in paths.values()),
         "note": "" if not problems else f"{len(problems)} breach(es) of comcore's rules (e.g. {problems[0].kind})",
     }
+
+
+def _without_final_waits(path: tuple[tuple[int, int], ...]) -> tuple[tuple[int, int], ...]:
+    end = len(path)
+    while end > 1 and path[end - 2] == path[end - 1]:
+        end -= 1
+    return path[:end]
