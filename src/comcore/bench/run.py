@@ -407,32 +407,70 @@ def _yn(v: Any) -> str:
 
 
 def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
+    """Two log-log panels: comcore's scaling on transit traffic (a colour per grid, dotted with
+    land), and the MAPF instances — comcore against each peer, and MovingAI."""
+    from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(7, 4.5))
+    done = [r for r in rows if r.get("solved") and r.get("total_s")]
+    fig = Figure(figsize=(11, 4.8))
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    series: dict[str, list[tuple[int, float]]] = {}
-    for r in rows:
-        if r.get("solved") and r.get("total_s"):
-            where = f", {r['side']}², land {int(100 * r['land'])} %" if r["suite"] == "scaling" else ""
-            if r["suite"] == "movingai":
-                where = ", " + r["instance"].rsplit("-k", 1)[0]
-            key = f"{r['solver']} ({r['suite']}{where})"
-            series.setdefault(key, []).append((r["vessels"], max(r["total_s"], 1e-5)))
-    for key, pts in sorted(series.items()):
-        pts = sorted(pts)
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=key, markersize=4)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    sizes = sorted({n for pts in series.values() for n, _ in pts})
-    ax.set_xticks(sizes, [str(n) for n in sizes])
-    ax.minorticks_off()
-    ax.set_xlabel("vessels")
-    ax.set_ylabel("time to solve (s)")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=6, ncol=2)
+    left, right = fig.subplots(1, 2, sharey=True)
+    sides = sorted({r["side"] for r in done if r["suite"] == "scaling"})
+    colours = colormaps["viridis"]
+    for k, side in enumerate(sides):
+        for land in (0.0, 0.1):
+            pts = sorted(
+                (r["vessels"], r["total_s"])
+                for r in done
+                if r["suite"] == "scaling" and r["side"] == side and abs(r["land"] - land) < 1e-9
+            )
+            if pts:
+                left.plot(
+                    *zip(*pts, strict=True),
+                    "o-" if land == 0 else "s:",
+                    color=colours(k / max(1, len(sides) - 1) * 0.9),
+                    markersize=4,
+                    label=f"{side}×{side}" + (", 10 % land" if land else ""),
+                )
+    left.set_title("comcore, transit traffic", fontsize=10)
+    styles = {
+        "comcore": ("o-", "black"),
+        "lacam": ("^--", "tab:red"),
+        "pibt": ("v--", "tab:orange"),
+        "cbs": ("s--", "tab:purple"),
+        "wcbs": ("D--", "tab:brown"),
+    }
+    for solver, (style, colour) in styles.items():
+        pts = sorted((r["vessels"], r["total_s"]) for r in done if r["suite"] == "peers" and r["solver"] == solver)
+        if pts:
+            right.plot(*zip(*pts, strict=True), style, color=colour, markersize=4, label=f"{solver}, random 32×32 stay")
+    for k, name in enumerate(sorted({r["instance"].rsplit("-k", 1)[0] for r in done if r["suite"] == "movingai"})):
+        pts = sorted(
+            (r["vessels"], r["total_s"]) for r in done if r["suite"] == "movingai" and r["instance"].startswith(name)
+        )
+        right.plot(
+            *zip(*pts, strict=True),
+            "o:",
+            color=("tab:blue", "tab:cyan")[k % 2],
+            markersize=4,
+            label=f"comcore, MovingAI {name}",
+        )
+    paper = [(r["vessels"], r["total_s"]) for r in done if r["suite"] == "paper"]
+    if paper:
+        right.plot(*zip(*paper, strict=True), "*", color="tab:green", markersize=8, label="comcore, the paper's scenes")
+    right.set_title("multi-agent path finding instances (peers solve a relaxed problem)", fontsize=10)
+    for ax in (left, right):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        sizes = sorted({int(x) for line in ax.get_lines() for x in line.get_xdata()})
+        ax.set_xticks(sizes, [str(n) for n in sizes])
+        ax.xaxis.set_minor_formatter("")
+        ax.set_xlabel("vessels")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7, loc="upper left")
+    left.set_ylabel("time to solve (s)")
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=120)
