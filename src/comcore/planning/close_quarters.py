@@ -42,6 +42,7 @@ __all__ = [
     "B_GIVES_WAY",
     "NOT_JUDGED",
     "entry_code",
+    "new_episode",
     "step_violations",
     "judge_plan",
     "sweep",
@@ -189,7 +190,7 @@ def sweep(
             entry = (a, b) not in open_
             if entry:
                 code = entry_code(ta.course(t), tb.course(t), ta.under_way(t), tb.under_way(t))
-                open_[(a, b)] = (_new_episode(a, b, t, code), code)
+                open_[(a, b)] = (new_episode(a, b, t, code), code)
             ep, code = open_[(a, b)]
             ep.end = t
             if code == NOT_JUDGED or not (ta.under_way(t) and tb.under_way(t)):
@@ -204,7 +205,8 @@ def sweep(
     yield -1, [ep for ep, _ in open_.values()], []
 
 
-def _new_episode(a: str, b: str, t: int, code: int) -> Episode:
+def new_episode(a: str, b: str, t: int, code: int) -> Episode:
+    """The episode of ``a < b`` entered at step ``t``, judged by its :func:`entry_code`."""
     if code == HEAD_ON:
         return Episode(a, b, t, t, "head-on", None, None)
     if code == A_GIVES_WAY:

@@ -73,7 +73,9 @@ def earliest_problem(
     certified: Set[str],
     tracks: Mapping[str, Track] | None = None,
 ) -> Problem | None:
-    """The first problem in time among pairs with at least one uncertified vessel.
+    """The first problem in time among pairs with at least one uncertified vessel, by sweeping
+    the whole plan — the reference the solver's incremental
+    :class:`~comcore.planning.watch.ProblemWatch` is held to (property tests).
 
     The close-quarters sweep stops at the first step with an eligible breach, and never goes
     past the earliest conflict (at one step a vertex conflict comes first, a swap after).

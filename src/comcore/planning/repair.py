@@ -114,7 +114,7 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
     nodes.append(Node(len(nodes)))
-    # With no vessel certified, the last sweep judged every pair and found no breach: nothing to report.
+    # With no vessel certified, every pair's problems were eligible and the watch found none: nothing to report.
     departures = _departures(watch) if certified else []
     return Outcome(paths, nodes, encounters, [], departures)
 

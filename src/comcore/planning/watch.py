@@ -24,7 +24,7 @@ from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Conflict
-from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, _new_episode, entry_code, step_violations
+from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
@@ -210,7 +210,7 @@ def judge_pair(
         prev_t = t
         if entry or ep is None:
             code = entry_code(ta.course(t), tb.course(t), ta.under_way(t), tb.under_way(t))
-            ep = _new_episode(a, b, t, code)
+            ep = new_episode(a, b, t, code)
             episodes.append(ep)
         ep.end = t
         if code != NOT_JUDGED and ta.under_way(t) and tb.under_way(t):
