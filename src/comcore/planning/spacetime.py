@@ -14,14 +14,15 @@ change, reported). A move is refused when it would
 
 Under ``stay`` the goal is accepted only once no other vessel enters it again.
 
-The heuristic is the Manhattan distance to the goal — under ``stay``, or the wait
+The heuristic is the Manhattan distance to the goal — or, under ``stay``, the wait
 until the goal is free if that is longer — and it is **weighted** (:data:`WEIGHT`):
 nodes are ordered by ``g + WEIGHT × h``, then the deeper first. Unweighted, a vessel
 whose every shortest plan is blocked near its goal (a crossing at the last steps)
 makes the search exhaust every equally short plan across open water before it tries a
 hold or a detour — hundreds of thousands of expansions on a 256 × 256 grid; weighted,
-it tries them near where the block is. The price is optimality: a plan found costs at
-most ``WEIGHT`` times the best one (the heuristic is consistent). Measured on the
+it tries them near where the block is. The price is optimality: a plan the search finds
+to the goal costs at most ``WEIGHT`` times the best one (the heuristic is consistent); a
+plan that resumes the vessel's old one (``follow``) is that manoeuvre plus the old rest. Measured on the
 300-scene transit suite (``benchmarks/transit_suite.py``), against the unweighted search:
 steps added 19.0 % → 20.8 % of the phase-1 steps (resuming plans included), compliance
 98.4 % → 98.3 %, for a search up to ten times faster on large grids (docs/bench.md).
@@ -104,7 +105,8 @@ class SpaceTimePlanner:
         after: int = 0,
         max_expansions: int | None = None,
     ) -> tuple[Path, int] | None:
-        """The fastest plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal.
+        """A plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal, found by the
+        weighted search (see the module docstring).
 
         With ``follow`` (the vessel's current plan) the search may end early: on coming back
         to a cell ``follow[k]`` with ``k > after`` on a course from which the rest of that
