@@ -127,7 +127,7 @@ def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[i
     if len(ids) < 2:
         return {}
     last = max(tracks[v].end for v in ids) + 1
-    if len(ids) * last <= _SMALL:
+    if len(ids) * (len(ids) - 1) // 2 * (last + 1) <= _SMALL:  # pairs × steps: the plain loops' work
         return _in_range_steps_small(tracks, ids, stay, last)
     import numpy as np
 
@@ -237,7 +237,10 @@ def judge_pair(
     return episodes, first
 
 
-_SMALL = 400  # vessel-steps below which plain loops beat the vectorised set-up
+# Pair-steps below which the plain pairwise loops beat the vectorised set-up (measured: ten
+# vessels on 256 × 256, 15 000 pair-steps, 0.84 ms against 1.06 ms; fifty on 32 × 32, 51 000,
+# 3.5 ms against 1.8 ms).
+_SMALL = 20_000
 
 
 def _in_range_steps_small(tracks: Mapping[str, Track], ids: list[str], stay: bool, last: int) -> dict[Pair, list[int]]:
