@@ -18,13 +18,14 @@ from __future__ import annotations
 
 from enum import IntEnum
 
-__all__ = ["Cell", "Heading", "step", "manhattan", "chebyshev", "DELTAS"]
+__all__ = ["Cell", "Heading", "step", "manhattan", "chebyshev", "DELTAS", "HEADING_OF_DELTA"]
 
 Cell = tuple[int, int]
 
 #: (dx, dy) of one move for each heading, indexed by ``Heading`` value.
 DELTAS: tuple[Cell, ...] = ((0, 1), (1, 0), (0, -1), (-1, 0))
-_BY_DELTA = {d: i for i, d in enumerate(DELTAS)}
+#: The heading (0..3, as :class:`Heading`) of each one-cell move ``(dx, dy)``.
+HEADING_OF_DELTA: dict[Cell, int] = {d: i for i, d in enumerate(DELTAS)}
 
 
 class Heading(IntEnum):
@@ -76,7 +77,7 @@ class Heading(IntEnum):
         Raises ``ValueError`` when ``b`` is not a 4-neighbour of ``a``.
         """
         try:
-            return cls(_BY_DELTA[(b[0] - a[0], b[1] - a[1])])
+            return cls(HEADING_OF_DELTA[(b[0] - a[0], b[1] - a[1])])
         except KeyError:
             raise ValueError(f"{b} is not a 4-neighbour of {a}") from None
 

@@ -38,11 +38,11 @@ from collections.abc import Mapping
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Path
-from comcore.model.geometry import DELTAS, Cell, Heading
+from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
-from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, entry_code, step_violations
+from comcore.planning.close_quarters import NOT_JUDGED, entry_code, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track
 
@@ -55,9 +55,7 @@ WEIGHT = 1.5
 #: How many times one search may check the rest of the current plan for resuming it.
 TAIL_CHECKS = 8
 _FREE = 4
-_SPAN = range(-CQ_RANGE, CQ_RANGE + 1)
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
-_HEADING_OF = {d: h for h, d in enumerate(DELTAS)}
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
 
@@ -87,7 +85,6 @@ class SpaceTimePlanner:
         self.t_static = self.index.t_static(exclude)
         cells = grid.width * grid.height
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
-        self.weight = WEIGHT
         self._near_memo: dict[tuple[Cell, int], list[str] | None] = {}  # near_of answers at index version:
         self._memo_version = self.index.version
 
@@ -103,7 +100,6 @@ class SpaceTimePlanner:
         strict: bool = True,
         follow: Path | None = None,
         after: int = 0,
-        max_expansions: int | None = None,
     ) -> tuple[Path, int] | None:
         """A plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal, found by the
         weighted search (see the module docstring).
@@ -138,14 +134,14 @@ class SpaceTimePlanner:
         ]
         eps_of: list[Episodes | None] = [start_eps]
         h0 = max(_manhattan(prefix[-1], goal), t_min - t0)
-        w = self.weight
+        w = WEIGHT
         heap = [(t0 + w * h0, -t0, 0)]
         closed: set[tuple[Cell, int, int, Episodes]] = set()
         index, me = self.index, self.exclude
         index.ensure_tables()
         occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
-        limit = max_expansions or self.max_expansions
+        limit = self.max_expansions
         resume: dict[Cell, list[int]] = {}
         if follow is not None:
             for k in range(max(after, t0) + 1, len(follow) - 1):
@@ -230,7 +226,7 @@ class SpaceTimePlanner:
             if nxt == cell:
                 nh = h
             else:
-                nh = _HEADING_OF[(nxt[0] - cell[0], nxt[1] - cell[1])]
+                nh = HEADING_OF_DELTA[(nxt[0] - cell[0], nxt[1] - cell[1])]
                 if nh not in _MOVES[h]:
                     return 0, j  # would turn back on the new course
             vs = occ_tables[t + 1 if t + 1 < horizon else horizon].get(nxt)

@@ -21,12 +21,12 @@ plan the same way.
 from __future__ import annotations
 
 from comcore.model.conflict import Path
-from comcore.model.geometry import DELTAS, Cell, Heading
+from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
 
 __all__ = ["Track"]
 
-_COURSE = {d: Heading(i) for i, d in enumerate(DELTAS)}
+_COURSE = {d: Heading(i) for d, i in HEADING_OF_DELTA.items()}
 
 
 class Track:

@@ -22,7 +22,7 @@ from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from comcore.model.conflict import ConflictKind, Path
-from comcore.model.geometry import Heading
+from comcore.model.geometry import HEADING_OF_DELTA, Heading
 from comcore.model.scenario import Scenario
 from comcore.model.vessel import Vessel
 from comcore.planning.conflicts import has_conflict, iter_conflicts
@@ -114,46 +114,21 @@ def motion_violations(
 ) -> list[Violation]:
     """Breaches of the motion rule (SPEC §1): jumps, reversals and unreported holds."""
     out = []
-    last: Heading | None = vessel.heading
+    last = None if vessel.heading is None else int(vessel.heading)
     vid = vessel.id
-    if _moves_keep_the_rule(path, None if last is None else int(last), holds_allowed, reported):
-        return out
-    for t in range(1, len(path)):
+    for t in range(1, len(path)):  # plain ints: the solver validates every plan it returns
         a, b = path[t - 1], path[t]
         if a == b:
             if not holds_allowed and t not in reported:
                 out.append(Violation("hold", (vid,), t, f"{vid}: holds {list(a)} at step {t} (not a move)"))
             continue
-        try:
-            heading = Heading.between(a, b)
-        except ValueError:
+        heading = HEADING_OF_DELTA.get((b[0] - a[0], b[1] - a[1]))
+        if heading is None:
             out.append(Violation("jump", (vid,), t, f"{vid}: jumps from {list(a)} to {list(b)} at step {t}"))
             last = None
             continue
-        if last is not None and heading is last.reciprocal:
-            out.append(
-                Violation(
-                    "reversal", (vid,), t, f"{vid}: reverses from heading {last.name} to {heading.name} at step {t}"
-                )
-            )
+        if last is not None and (heading - last) % 4 == 2:
+            was, now = Heading(last).name, Heading(heading).name
+            out.append(Violation("reversal", (vid,), t, f"{vid}: reverses from heading {was} to {now} at step {t}"))
         last = heading
     return out
-
-
-_HEADING_OF = {(0, 1): 0, (1, 0): 1, (0, -1): 2, (-1, 0): 3}
-
-
-def _moves_keep_the_rule(path: Path, last: int | None, holds_allowed: bool, reported: AbstractSet[int]) -> bool:
-    """A quick pass in plain ints: True when ``path`` has no jump, reversal or unreported hold
-    (the common case; the full pass then has nothing to say)."""
-    px, py = path[0]
-    for t, (x, y) in enumerate(path):
-        if x == px and y == py:
-            if t and not holds_allowed and t not in reported:
-                return False
-            continue
-        h = _HEADING_OF.get((x - px, y - py))
-        if h is None or (last is not None and (h - last) % 4 == 2):
-            return False
-        last, px, py = h, x, y
-    return True
