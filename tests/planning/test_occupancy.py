@@ -6,18 +6,9 @@ from hypothesis import strategies as st
 from comcore.model import AtGoal
 from comcore.planning.occupancy import FleetIndex
 
-cells = st.tuples(st.integers(0, 5), st.integers(0, 5))
-steps = st.lists(st.sampled_from([(1, 0), (0, 1), (-1, 0), (0, -1), (0, 0)]), max_size=7)
+from .strategies import walks
 
-
-def walk(start, moves):
-    out = [start]
-    for dx, dy in moves:
-        out.append((out[-1][0] + dx, out[-1][1] + dy))
-    return tuple(out)
-
-
-paths = st.builds(walk, cells, steps)
+paths = walks(7)
 ops = st.lists(st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), paths)), min_size=1, max_size=12)
 
 

@@ -12,19 +12,10 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import earliest_problem
 from comcore.planning.watch import ProblemWatch, judge_pair
 
+from .strategies import walks
+
 IDS = ("a", "b", "c", "d", "e")
-cells = st.tuples(st.integers(0, 5), st.integers(0, 5))
-moves = st.lists(st.sampled_from([(1, 0), (0, 1), (-1, 0), (0, -1), (0, 0)]), max_size=8)
-
-
-def walk(start, steps):
-    out = [start]
-    for dx, dy in steps:
-        out.append((out[-1][0] + dx, out[-1][1] + dy))
-    return tuple(out)
-
-
-paths = st.builds(walk, cells, moves)
+paths = walks(8)
 fleets = st.dictionaries(st.sampled_from(IDS), paths, min_size=2, max_size=5)
 
 
