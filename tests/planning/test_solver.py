@@ -137,3 +137,24 @@ def test_to_dict_is_the_contract(paper):
     ]
     assert d["unresolved"] == [] and d["iterations"] == 1
     assert set(d["timing"]) == {"phase1_s", "phase2_s"}
+
+
+def test_replans_past_their_budgets_take_the_safe_plan_and_report_its_breaches(monkeypatch):
+    """With no expansions allowed for keeping the rules, every replan takes the shortest safe plan:
+    the fleet's plan is still valid and safe, and each breach left is reported as a departure."""
+    from comcore.planning import repair
+    from comcore.planning.close_quarters import judge_plan
+    from comcore.traffic import transit_scene
+
+    monkeypatch.setattr(repair, "STRICT_BUDGET", 0)
+    monkeypatch.setattr(repair, "SOFT_BUDGET", 0)
+    replanned = 0
+    for seed in range(6):
+        sc = transit_scene(seed, width=10, height=10, vessels=12)
+        sol = solve(sc)
+        assert sol.solved, sol.unresolved
+        assert validate_plan(sc, sol.paths, holds_allowed=True) == []
+        breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
+        assert len(sol.departures) == len(breached)
+        replanned += sum(e.manoeuvre == "rule-2b-departure" for e in sol.encounters)
+    assert replanned > 0  # the last resort was taken, and its breaches named

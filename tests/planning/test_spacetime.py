@@ -1,9 +1,15 @@
 """The COLREGs-aware space-time planner on its own."""
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from comcore.model import AtGoal, Grid, Heading, Scenario, Vessel
+from comcore.planning.astar import plan_all
 from comcore.planning.close_quarters import judge_plan
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.spacetime import SpaceTimePlanner
+from comcore.planning.tracks import Track
+from comcore.traffic import transit_scene
 
 E, W, N = Heading.E, Heading.W, Heading.N
 
@@ -58,3 +64,42 @@ def test_no_plan_when_boxed_in():
     land = frozenset({(1, 0), (0, 1), (1, 1)})
     me = Vessel("me", (0, 0), (2, 2), None)
     assert planner({}, {}, grid=Grid(3, 3, obstacles=land)).plan(me, (me.start,)) is None
+
+
+def test_budget_bounds_the_search_and_expansions_are_counted():
+    blue = tuple((x, 3) for x in range(6, -1, -1))
+    red = Vessel("red", (0, 3), (6, 3), E)
+    p = planner({"blue": blue}, {"blue": W})
+    assert p.plan(red, (red.start,), budget=2) is None
+    assert p.expansions == 2
+    found = p.plan(red, (red.start,))
+    assert found is not None and found[1] == 0
+    assert p.expansions > 2 + len(found[0]) - 1  # the detour took more than one expansion a step
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 10_000), st.integers(3, 9), st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]))
+def test_breaches_counted_along_a_plan_equal_the_searchs_own(seed, n, at_goal):
+    """The soft search adds breaches move by move; the safety-alone search counts them afterwards
+    along its plan: the two counts agree on the soft plan, and the safety-alone plan is safe."""
+    sc = transit_scene(seed, width=8, height=8, vessels=n, at_goal=at_goal)
+    if len({v.goal for v in sc.vessels}) < len(sc.vessels):
+        return
+    paths = plan_all(sc.grid, sc.vessels)
+    me = sc.vessels[0]
+    others = {v: p for v, p in paths.items() if v != me.id}
+    headings = {v.id: v.heading for v in sc.vessels}
+    p = SpaceTimePlanner(sc.grid, others, headings, at_goal, exclude=me.id)
+    course = int(me.heading) if me.heading is not None else 4
+    eps = p._episodes_along(Track((me.start,), me.heading, at_goal), 0) if me.heading is not None else ()
+    soft = p.plan(me, (me.start,), strict=False)
+    if soft is not None:
+        assert p._breaches(soft[0], 0, course, eps) == soft[1]
+    safe = p.plan(me, (me.start,), strict=False, rules=False)
+    if soft is not None:
+        assert safe is not None
+    if safe is not None:
+        path, breaches = safe
+        assert path[0] == me.start and path[-1] == me.goal
+        assert breaches == p._breaches(path, 0, course, eps)
+        assert not [c for c in iter_conflicts({**others, me.id: path}, at_goal) if me.id in c.vessels]

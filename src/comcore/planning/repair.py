@@ -47,6 +47,11 @@ from comcore.planning.watch import ProblemWatch, judge_pair
 __all__ = ["Outcome", "repair"]
 
 _LOOKBACK = (2, 4, 8)  # steps before the encounter from which a replan may start
+#: Expansions one replan may spend on keeping every rule (all its starts together), then on the
+#: fewest breaches at :data:`~comcore.planning.spacetime.PENALTY` steps each, before it settles
+#: for the shortest safe plan. See :func:`_replan`.
+STRICT_BUDGET = 20_000
+SOFT_BUDGET = 20_000
 
 
 @dataclass
@@ -230,14 +235,31 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
 def _replan(
     scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int, index: FleetIndex
 ) -> tuple[Path, int] | None:
+    """A new plan for ``vessel``: one that keeps every rule, from a few steps before the encounter
+    (later starts first); else the safe plan with the fewest breaches.
+
+    Each stage has a budget of expansions. Where every compliant plan is a long wait in dense
+    traffic (a vessel boxed in at a crowded corner of the border, say), the strict search would
+    otherwise fill the space-time volume in front of her — 1.7 million expansions, 40 s, for one
+    such vessel among 1000 on 256 × 256 — and so would the soft one (with a breach costing even
+    one step, the open episodes with a crowd multiply the states: 1.7 million expansions again).
+    Past both budgets the vessel takes the shortest safe plan, found with the rules left out of
+    the search (the complete last resort), and its breaches are counted and reported as Rule 2(b)
+    departures. No search of the 300-scene transit suite comes near either budget (the largest
+    takes 4 929 expansions), so the budgets change no plan there.
+    """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
-        found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry)
+        left = STRICT_BUDGET - planner.expansions
+        if left <= 0:
+            break
+        found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry, budget=left)
         if found is not None:
             return found
-    return planner.plan(vessel, (vessel.start,), strict=False)
+    found = planner.plan(vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
+    return found or planner.plan(vessel, (vessel.start,), strict=False, rules=False)
 
 
 def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str, Path] | None:

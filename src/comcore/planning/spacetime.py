@@ -87,6 +87,8 @@ class SpaceTimePlanner:
         self.max_expansions = max_expansions or max(200_000, 60 * cells)
         self._near_memo: dict[tuple[Cell, int], list[str] | None] = {}  # near_of answers at index version:
         self._memo_version = self.index.version
+        #: Expansions made by this planner so far, over all its searches (budgets are counted in these).
+        self.expansions = 0
 
     @property
     def stay(self) -> bool:
@@ -100,6 +102,9 @@ class SpaceTimePlanner:
         strict: bool = True,
         follow: Path | None = None,
         after: int = 0,
+        budget: int | None = None,
+        penalty: int = PENALTY,
+        rules: bool = True,
     ) -> tuple[Path, int] | None:
         """A plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal, found by the
         weighted search (see the module docstring).
@@ -112,7 +117,14 @@ class SpaceTimePlanner:
         the manoeuvre and then the rest: a vessel resumes her course once clear instead of
         the search planning anew all the way to the goal.
 
-        Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None``.
+        ``budget`` bounds the expansions of this search (else ``max_expansions`` does);
+        ``penalty`` is the cost, in steps, of one breach in soft mode. With ``rules=False`` the
+        search weighs safety alone — the water, the cells, no swaps — and the breaches of the
+        plan it finds are counted afterwards: the last resort where even the soft search would
+        drown in the open episodes of a crowd (no ``follow`` then).
+
+        Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None`` (no plan,
+        or the budget spent).
         """
         grid, goal = self.grid, vessel.goal
         if self._memo_version != self.index.version:
@@ -141,12 +153,12 @@ class SpaceTimePlanner:
         index.ensure_tables()
         occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
-        limit = self.max_expansions
+        limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
         resume: dict[Cell, list[int]] = {}
         if follow is not None:
             for k in range(max(after, t0) + 1, len(follow) - 1):
                 resume.setdefault(follow[k], []).append(k)
-        checks = TAIL_CHECKS if resume else 0
+        checks = TAIL_CHECKS if resume and rules else 0
         blocked_to = after
         while heap and expansions < limit:
             _, _, n = heappop(heap)
@@ -178,7 +190,7 @@ class SpaceTimePlanner:
                     if vs and any(k != me and tracks[k].cell(t + 1) == cell for k in vs):
                         continue  # a swap: the hulls would pass through each other
                 new_eps: Episodes | None
-                if nh == _FREE:  # holding before a first move: course still open
+                if nh == _FREE or not rules:  # holding before a first move (course still open), or safety alone
                     new_eps, breaches = (), 0
                 elif not strict or nxt == goal or (checks and nxt in resume):
                     new_eps, breaches = self._step(eps, cell, nh, nxt, t + 1)
@@ -188,10 +200,12 @@ class SpaceTimePlanner:
                     # Strict: a breach only removes the move, so judging it waits until the node
                     # is expanded — most are never (the order of the search is the same).
                     new_eps, breaches = None, 0
-                npen = pen + PENALTY * breaches
+                npen = pen + penalty * breaches
                 if nxt == goal and nh != _FREE and self._goal_ok(goal, t + 1):
                     nodes.append((nxt, nh, t + 1, npen, n))
-                    return self._path(nodes, len(nodes) - 1, prefix), npen // PENALTY
+                    self.expansions += expansions
+                    path = self._path(nodes, len(nodes) - 1, prefix)
+                    return path, (npen // penalty if rules else self._breaches(path, t0, nodes[0][1], start_eps))
                 if checks and nh != _FREE and nxt in resume:
                     assert follow is not None
                     ks = [k for k in resume[nxt] if k > blocked_to]
@@ -202,7 +216,9 @@ class SpaceTimePlanner:
                         more, stop = self._tail_clear(new_eps, nxt, nh, t + 1, follow[k + 1 :], goal, strict)
                         if stop < 0:
                             nodes.append((nxt, nh, t + 1, npen, n))
-                            return self._path(nodes, len(nodes) - 1, prefix) + follow[k + 1 :], npen // PENALTY + more
+                            self.expansions += expansions
+                            path = self._path(nodes, len(nodes) - 1, prefix) + follow[k + 1 :]
+                            return path, npen // penalty + more
                         # Resuming before where the rest was blocked would meet the same block.
                         blocked_to = max(blocked_to, k + stop)
                 nodes.append((nxt, nh, t + 1, npen, n))
@@ -212,6 +228,7 @@ class SpaceTimePlanner:
                 if t_min - t - 1 > hh:
                     hh = t_min - t - 1
                 heappush(heap, (g + w * hh, -g, len(nodes) - 1))
+        self.expansions += expansions
         return None
 
     def _tail_clear(
@@ -242,6 +259,20 @@ class SpaceTimePlanner:
             total += breaches
             cell, h, t = nxt, nh, t + 1
         return (total, -1) if self._goal_ok(goal, t) else (0, len(tail))
+
+    def _breaches(self, path: Path, t0: int, course: int, eps: Episodes) -> int:
+        """The breaches of ``path`` after step ``t0`` (course and open episodes there), judged as the
+        search judges its moves."""
+        total = 0
+        for t in range(t0 + 1, len(path)):
+            cell, nxt = path[t - 1], path[t]
+            if nxt != cell:
+                course = HEADING_OF_DELTA[(nxt[0] - cell[0], nxt[1] - cell[1])]
+            elif course == _FREE:
+                continue  # holding before a first move: no course yet
+            eps, breaches = self._step(eps, cell, course, nxt, t)
+            total += breaches
+        return total
 
     def _goal_ok(self, goal: Cell, t: int) -> bool:
         return not self.stay or self.index.last_visit(goal, self.exclude) < t
