@@ -56,6 +56,9 @@ class FleetIndex:
     # -- updates ----------------------------------------------------------------------------
     def set(self, vid: str, path: Path) -> None:
         """Add ``vid``'s plan, or replace it."""
+        if vid in self._tabled:
+            self._replace(vid, path)
+            return
         self.version += 1
         if vid in self.tracks:
             self.remove(vid)
@@ -77,6 +80,41 @@ class FleetIndex:
                 d = visits.setdefault(c, {})
                 d[vid] = max(d.get(vid, -1), t)
             visits.setdefault(path[-1], {})[vid] = _INF
+
+    def _replace(self, vid: str, path: Path) -> None:
+        """Swap a tabled plan for another, editing only the steps where the two differ (a replan keeps
+        its prefix, and often resumes the old rest)."""
+        self.version += 1
+        old = self.tracks[vid]
+        new = Track(path, self.headings.get(vid), self.at_goal)
+        if new.end + 1 > self.horizon:
+            self._extend(new.end + 1)  # under stay, the old plan's mooring is entered for the new steps too
+        self.tracks[vid] = new
+        self.ends[vid] = new.end
+        occ, zones, stay = self.occ, self.zones, self.stay
+        a_path, a_end, b_path, b_end = old.path, old.end, new.path, new.end
+        # Past both ends the two agree: gone, or moored on the same cell (the goal).
+        same_rest = not stay or a_path[a_end] == b_path[b_end]
+        last = min(max(a_end, b_end) + 1, self.horizon) if same_rest else self.horizon
+        for t in range(last + 1):
+            a = a_path[t] if t <= a_end else (a_path[a_end] if stay else None)
+            b = b_path[t] if t <= b_end else (b_path[b_end] if stay else None)
+            if a == b:
+                continue
+            if a is not None:
+                _drop(occ[t], a, vid)
+                _drop(zones[t], (a[0] >> _ZONE, a[1] >> _ZONE), (vid, a))
+            if b is not None:
+                occ[t].setdefault(b, []).append(vid)
+                zones[t].setdefault((b[0] >> _ZONE, b[1] >> _ZONE), []).append((vid, b))
+        if stay:
+            visits = self.visits
+            for c in set(a_path):
+                visits[c].pop(vid, None)
+            for t, c in enumerate(b_path):
+                d = visits.setdefault(c, {})
+                d[vid] = max(d.get(vid, -1), t)
+            visits.setdefault(b_path[-1], {})[vid] = _INF
 
     def remove(self, vid: str) -> None:
         self.version += 1

@@ -35,6 +35,7 @@ the state space is finite. ``max_expansions`` bounds the work further.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from functools import lru_cache
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Path
@@ -56,6 +57,8 @@ WEIGHT = 1.5
 TAIL_CHECKS = 8
 _FREE = 4
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
+_HOLD = 5
+_OPTIONS = tuple(m + (_HOLD,) for m in _MOVES)  # the moves from each course, then the hold
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
 
@@ -151,6 +154,7 @@ class SpaceTimePlanner:
         closed: set[tuple[Cell, int, int, Episodes]] = set()
         index, me = self.index, self.exclude
         index.ensure_tables()
+        water_around = _water_table(grid)
         occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
         limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
@@ -177,11 +181,16 @@ class SpaceTimePlanner:
             # The index's tables, looked up inline (this loop is the planner's hot path).
             occ_next = occ_tables[t + 1 if t + 1 < horizon else horizon]
             occ_now = occ_tables[t if t < horizon else horizon]
-            options = [(nh, (cell[0] + DELTAS[nh][0], cell[1] + DELTAS[nh][1])) for nh in _MOVES[h]]
-            options.append((h, cell))  # hold: slow down, keep the course
-            for nh, nxt in options:
-                if nxt != cell and not grid.is_water(nxt):
-                    continue
+            nb = water_around.get(cell)
+            if nb is None:
+                nb = water_around[cell] = _water_around(grid, cell)
+            for nh in _OPTIONS[h]:
+                if nh == _HOLD:
+                    nh, nxt = h, cell  # hold: slow down, keep the course
+                else:
+                    nxt = nb[nh]
+                    if nxt is None:
+                        continue  # land, or off the grid
                 vs = occ_next.get(nxt)
                 if vs and (me not in vs or len(vs) > 1):
                     continue  # another vessel is there
@@ -336,6 +345,22 @@ class SpaceTimePlanner:
             tail.append(nodes[n][0])
             n = nodes[n][4]
         return prefix + tuple(reversed(tail))
+
+
+@lru_cache(maxsize=8)
+def _water_table(grid: Grid) -> dict[Cell, tuple[Cell | None, ...]]:
+    """Per grid, filled as the searches reach cells: the water cells one step north, east, south
+    and west of a cell (``None`` for land or off the grid)."""
+    return {}
+
+
+def _water_around(grid: Grid, cell: Cell) -> tuple[Cell | None, ...]:
+    x, y = cell
+    out = []
+    for dx, dy in DELTAS:
+        c = (x + dx, y + dy)
+        out.append(c if grid.is_water(c) else None)
+    return tuple(out)
 
 
 def _manhattan(a: Cell, b: Cell) -> int:
