@@ -85,7 +85,16 @@ def test_targets_are_worked_out_from_the_rows():
     rows[0]["total_s"] = 0.06  # now slower than 1/8 of lacam
     rows[3]["total_s"] = 0.0009
     rows[5]["phase2_s"] = 0.003
+    big = {**_row("scaling", "comcore", 1000, None), "side": 256, "note": "stopped at the 60 s limit"}
+    rows += [{**_row("open", "comcore", 1000, 4.2), "side": 256}, big]
     verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
     assert verdicts["100 vessels, empty 32×32, random, stay"] == "not met"
+    assert verdicts["1000 vessels on 256×256 open water"] == "met on random traffic, not on transit"
+    big.update(solved=True, total_s=4.9)
+    verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
+    assert verdicts["1000 vessels on 256×256 open water"] == "met"
+    rows[-2]["total_s"] = 5.1
+    verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
+    assert verdicts["1000 vessels on 256×256 open water"] == "not met"
     assert verdicts["phase 2 ≤ phase 1 on sparse traffic (transit, ≤ 10 vessels)"] == "met"
     assert verdicts["the paper's 7×7 scenes under 1 ms in-process"] == "met"

@@ -5,6 +5,11 @@ Suites:
 - **scaling** — transit traffic (``comcore.traffic.transit_scene``) with and without 10 %
   land: fleets of 2, 10, 50, 100, 200, 500, 1000 vessels on grids of 7, 32, 64, 128, 256
   cells a side, where the borders hold the fleet;
+- **open** — open water with vessels anywhere (``comcore.traffic.random_scene``: random
+  starts, goals and headings, ``leave``): 100, 500 and 1000 vessels on 256 × 256. Transit
+  traffic fills the borders, every vessel entering at once — at 1000 vessels on 256 × 256,
+  1000 of the 1016 border cells, four solid walls of vessels marching into each other — so
+  the issue's "1000 vessels on open water" target is measured on both;
 - **peers** — random distinct starts and goals on an empty grid, ``at_goal: stay`` (the
   multi-agent path finding setting), comcore and pymapf's ``lacam``, ``pibt``, ``cbs``,
   ``wcbs`` side by side on identical instances in the same run;
@@ -82,6 +87,15 @@ def _transit(seed: int, side: int, n: int, land: float) -> Callable[[], Scenario
     return make
 
 
+def _open(seed: int, side: int, n: int) -> Callable[[], Scenario]:
+    def make() -> Scenario:
+        from comcore.traffic import random_scene
+
+        return random_scene(seed, width=side, height=side, vessels=n)
+
+    return make
+
+
 def _random_stay(seed: int, side: int, n: int) -> Callable[[], Scenario]:
     def make() -> Scenario:
         import random
@@ -130,6 +144,9 @@ def instances(quick: bool) -> Iterator[Instance]:
                 yield Instance(
                     "scaling", f"transit-{side}-n{n}-l{int(100 * land)}", _transit(1, side, n, land), n, side, land
                 )
+    if not quick:
+        for n in (100, 500, 1000):
+            yield Instance("open", f"random-256-n{n}-leave", _open(1, 256, n), n, 256, 0.0)
     from comcore.demo import DEMO_SCENARIOS
 
     for name in (n for n in DEMO_SCENARIOS if n.startswith("paper-")):
@@ -313,19 +330,28 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
             measured = f"comcore {_ms(t_ours)} ms, lacam {_ms(t_lacam)} ms"
             verdict = "not measured" if t_ours is not None else "not met"
         out.append(("100 vessels, empty 32×32, random, stay: ≤ 1/8 of lacam", measured, verdict))
-    big = next(
-        (r for r in ours if r["suite"] == "scaling" and r["vessels"] == 1000 and r["side"] == 256 and not r["land"]),
-        None,
-    )
-    if big is not None:
-        t = time_of(big)
-        out.append(
-            (
-                "1000 vessels on 256×256 open water: < 5 s",
-                f"{_ms(t)} ms" if t is not None else big.get("note", "not solved"),
-                "met" if t is not None and t < 5 else "not met",
-            )
+    big = {
+        suite: next(
+            (r for r in ours if r["suite"] == suite and r["vessels"] == 1000 and r["side"] == 256 and not r["land"]),
+            None,
         )
+        for suite in ("open", "scaling")
+    }
+    if any(big.values()):
+        said, met = [], {}
+        for suite, label in (("open", "random traffic"), ("scaling", "transit from the borders")):
+            r = big[suite]
+            if r is not None:
+                t = time_of(r)
+                said.append(f"{label} {_ms(t)} ms" if t is not None else f"{label}: {r.get('note') or 'not solved'}")
+                met[suite] = t is not None and t < 5
+        if all(met.values()):
+            verdict = "met"
+        elif met.get("open"):
+            verdict = "met on random traffic, not on transit"
+        else:
+            verdict = "not met"
+        out.append(("1000 vessels on 256×256 open water: < 5 s", "; ".join(said), verdict))
     sparse = [r for r in ours if r["suite"] == "scaling" and r["vessels"] <= 10 and r.get("solved")]
     if sparse:
         calm = [r for r in sparse if not r.get("iterations")]
@@ -434,7 +460,10 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
                     markersize=4,
                     label=f"{side}×{side}" + (", 10 % land" if land else ""),
                 )
-    left.set_title("comcore, transit traffic", fontsize=10)
+    pts = sorted((r["vessels"], r["total_s"]) for r in done if r["suite"] == "open")
+    if pts:
+        left.plot(*zip(*pts, strict=True), "D-", color="tab:red", markersize=4, label="256×256, random traffic")
+    left.set_title("comcore, transit traffic (and random traffic)", fontsize=10)
     styles = {
         "comcore": ("o-", "black"),
         "lacam": ("^--", "tab:red"),
