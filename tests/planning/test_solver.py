@@ -158,3 +158,27 @@ def test_replans_past_their_budgets_take_the_safe_plan_and_report_its_breaches(m
         assert len(sol.departures) == len(breached)
         replanned += sum(e.manoeuvre == "rule-2b-departure" for e in sol.encounters)
     assert replanned > 0  # the last resort was taken, and its breaches named
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_the_cycle_collector_is_left_as_it_was(enabled):
+    import gc
+
+    from comcore.errors import NoPathError
+
+    was = gc.isenabled()
+    try:
+        (gc.enable if enabled else gc.disable)()
+        head_on = Scenario(
+            "h", Grid(7, 7), (Vessel("a", (0, 3), (6, 3), Heading.E), Vessel("b", (6, 3), (0, 3), Heading.W))
+        )
+        assert solve(head_on).solved
+        assert gc.isenabled() is enabled
+        walled = Scenario(
+            "w", Grid(3, 3, obstacles=frozenset({(1, 0), (1, 1), (1, 2)})), (Vessel("a", (0, 0), (2, 2)),)
+        )
+        with pytest.raises(NoPathError):
+            solve(walled)
+        assert gc.isenabled() is enabled
+    finally:
+        (gc.enable if was else gc.disable)()

@@ -44,6 +44,7 @@ class FleetIndex:
         self.version = 0  # counts the changes, so that answers remembered elsewhere can be dropped
         self._built = False  # the per-step tables are built on the first query, then kept up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
+        self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
 
@@ -167,6 +168,11 @@ class FleetIndex:
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
         """The first step from which every vessel but ``exclude`` has arrived or left."""
+        if self._latest[0] != self.version:
+            self._latest = (self.version, max(self.ends.values(), default=-1))
+        latest = self._latest[1]
+        if self.ends.get(exclude, -1) < latest:
+            return latest + 1  # the vessel left out is not the last to arrive
         return max((e for v, e in self.ends.items() if v != exclude), default=-1) + 1
 
     def occupied(self, cell: Cell, t: int, exclude: str | None) -> bool:

@@ -27,6 +27,7 @@ from comcore.model.conflict import Path
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Node, Solution, Status, Unresolved
 from comcore.planning.astar import PathFinder, plan_all
+from comcore.planning.collector import collector_paused
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.repair import repair
 from comcore.planning.resolve import UNCLASSIFIED, Resolution, resolve
@@ -56,9 +57,16 @@ def solve(
     (:mod:`~comcore.planning.repair`); ``method="paper"`` is the literal method and
     answers ``unresolved`` where SPEC §3's gaps stop it. Raises
     :class:`~comcore.errors.NoPathError` when a vessel's goal cannot be reached.
+
+    Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`).
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
+    with collector_paused():
+        return _solve(scenario, method, path_finder, max_iterations)
+
+
+def _solve(scenario: Scenario, method: str, path_finder: PathFinder | None, max_iterations: int | None) -> Solution:
     t0 = time.perf_counter()
     initial = plan_all(scenario.grid, scenario.vessels, path_finder)
     t1 = time.perf_counter()
