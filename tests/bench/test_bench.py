@@ -46,8 +46,11 @@ def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
     assert {r["solver"] for r in rows} == {"comcore", "lacam", "pibt", "cbs", "wcbs"}
     ours = [r for r in rows if r["solver"] == "comcore"]
     assert all(r["solved"] and r["peak_mb"] > 0 and r["phase1_s"] >= 0 for r in ours)
+    from comcore.planning.solver import solve
+
+    assert ours[0]["departures"] == len(solve(bench_run._transit(1, 7, 4, 0.0)()).departures)
     table = list(csv.DictReader((tmp_path / "bench.csv").open()))
-    assert len(table) == len(rows) and "peak_mb" in table[0]
+    assert len(table) == len(rows) and "peak_mb" in table[0] and "departures" in table[0]
     md = (tmp_path / "bench.md").read_text()
     assert "relaxed" in md and "| peers | random-8-n4 | lacam |" in md
     assert (tmp_path / "bench.png").read_bytes()[:4] == b"\x89PNG"

@@ -59,6 +59,7 @@ COLUMNS = (
     "phase2_s",
     "iterations",
     "steps_added",
+    "departures",
     "path_cells",
     "peak_mb",
     "conflict_free",
@@ -189,6 +190,7 @@ def _ours(inst: Instance, queue: Any) -> None:
         "phase2_s": sol.timing["phase2_s"],
         "iterations": sol.iterations,
         "steps_added": sum(sol.steps_added().values()),
+        "departures": len(sol.departures),
         "path_cells": sum(len(p) for p in sol.paths.values()),
         "conflict_free": sol.solved and not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()),
         "motion_valid": sol.solved,
@@ -412,15 +414,16 @@ def _markdown(rows: list[dict[str, Any]]) -> str:
         "swap); *motion-valid* also requires comcore's motion rule (no reversal, holds reported).",
         "",
         "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
-        " path cells | peak MB | conflict-free | motion-valid | note |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        " Rule 2(b) departures | path cells | peak MB | conflict-free | motion-valid | note |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         peak = r.get("peak_mb")
         lines.append(
             f"| {r['suite']} | {r['instance']} | {r['solver']} | {r['vessels']} | {'yes' if r.get('solved') else 'no'} "
             f"| {_ms(r.get('total_s'))} | {_ms(r.get('phase1_s'))} | {_ms(r.get('phase2_s'))} "
-            f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {r.get('path_cells', '—')} "
+            f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {r.get('departures', '—')} "
+            f"| {r.get('path_cells', '—')} "
             f"| {'—' if peak is None else f'{peak:.1f}'} | {_yn(r.get('conflict_free'))} "
             f"| {_yn(r.get('motion_valid'))} "
             f"| {r.get('note', '')} |"
