@@ -182,3 +182,22 @@ def test_the_cycle_collector_is_left_as_it_was(enabled):
         assert gc.isenabled() is enabled
     finally:
         (gc.enable if was else gc.disable)()
+
+
+@pytest.mark.parametrize("budget", [None, 0])
+def test_prioritised_planning_gives_every_vessel_a_safe_plan(monkeypatch, budget):
+    """The last step of the solution list: each vessel planned from her start around those before
+    her. With the budgets at 0 every search past the first takes the shortest safe plan."""
+    from comcore.planning import repair
+    from comcore.planning.conflicts import iter_conflicts
+    from comcore.traffic import transit_scene
+
+    if budget is not None:
+        monkeypatch.setattr(repair, "STRICT_BUDGET", budget)
+        monkeypatch.setattr(repair, "SOFT_BUDGET", budget)
+    sc = transit_scene(3, width=10, height=10, vessels=12)
+    plans = repair._prioritised(sc, {v.id: v for v in sc.vessels})
+    assert plans is not None and set(plans) == {v.id for v in sc.vessels}
+    assert all(plans[v.id][0] == v.start and plans[v.id][-1] == v.goal for v in sc.vessels)
+    assert not list(iter_conflicts(plans, sc.at_goal))
+    assert validate_plan(sc, plans, holds_allowed=True) == []

@@ -258,12 +258,19 @@ def _replan(
         found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry, budget=left)
         if found is not None:
             return found
+    return _fewest_breaches(planner, vessel)
+
+
+def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
+    """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else the
+    shortest safe plan (the rules left out of the search, its breaches counted)."""
     found = planner.plan(vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
     return found or planner.plan(vessel, (vessel.start,), strict=False, rules=False)
 
 
 def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str, Path] | None:
-    """Every vessel from her start, one after another, each around those planned before her."""
+    """Every vessel from her start, one after another, each around those planned before her (with
+    the budgets of :func:`_replan`)."""
     headings = {v.id: v.heading for v in scenario.vessels}
     order = sorted(vessels)
     tried: set[tuple[str, ...]] = set()
@@ -274,8 +281,8 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str,
         failed = None
         for vid in order:
             planner = SpaceTimePlanner(scenario.grid, index, headings, scenario.at_goal, exclude=vid)
-            found = planner.plan(vessels[vid], (vessels[vid].start,), strict=True)
-            found = found or planner.plan(vessels[vid], (vessels[vid].start,), strict=False)
+            found = planner.plan(vessels[vid], (vessels[vid].start,), strict=True, budget=STRICT_BUDGET)
+            found = found or _fewest_breaches(planner, vessels[vid])
             if found is None:
                 failed = vid
                 break
