@@ -134,7 +134,11 @@ class SpaceTimePlanner:
             self._near_memo.clear()
             self._memo_version = self.index.version
         t0 = len(prefix) - 1
-        own = Track(prefix, vessel.heading, self.at_goal)
+        mine = self.index.tracks.get(self.exclude) if self.exclude is not None else None
+        if mine is not None and mine.path[: t0 + 1] == prefix:
+            own = mine  # the prefix of her current plan: its courses up to t0 are the same
+        else:
+            own = Track(prefix, vessel.heading, self.at_goal)
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
         start_eps = self._episodes_along(own, t0) if course is not None else ()
         if prefix[-1] == goal and self._goal_ok(goal, t0):
@@ -174,9 +178,10 @@ class SpaceTimePlanner:
                     continue
                 eps_of[n] = eps
             key = (cell, h, min(t, self.t_static), eps if t < self.t_static else ())
-            if key in closed:
+            seen = len(closed)
+            closed.add(key)  # one hash of the key, not two (it holds the episodes: nested tuples)
+            if len(closed) == seen:
                 continue
-            closed.add(key)
             expansions += 1
             # The index's tables, looked up inline (this loop is the planner's hot path).
             occ_next = occ_tables[t + 1 if t + 1 < horizon else horizon]
