@@ -96,6 +96,8 @@ def test_targets_are_worked_out_from_the_rows():
     big.update(solved=True, total_s=4.9)
     verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
     assert verdicts["1000 vessels on 256×256 open water"] == "met"
+    verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows[:-1])}  # a quick run: no transit row
+    assert verdicts["1000 vessels on 256×256 open water"] == "met on random traffic (transit not run)"
     rows[-2]["total_s"] = 5.1
     verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
     assert verdicts["1000 vessels on 256×256 open water"] == "not met"

@@ -145,7 +145,7 @@ def instances(quick: bool) -> Iterator[Instance]:
                 yield Instance(
                     "scaling", f"transit-{side}-n{n}-l{int(100 * land)}", _transit(1, side, n, land), n, side, land
                 )
-    if not quick:
+    if not quick:  # a 1000-vessel solve, and its traced run for memory, would double a quick run
         for n in (100, 500, 1000):
             yield Instance("open", f"random-256-n{n}-leave", _open(1, 256, n), n, 256, 0.0)
     from comcore.demo import DEMO_SCENARIOS
@@ -347,7 +347,9 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
                 t = time_of(r)
                 said.append(f"{label} {_ms(t)} ms" if t is not None else f"{label}: {r.get('note') or 'not solved'}")
                 met[suite] = t is not None and t < 5
-        if all(met.values()):
+        if met.get("open") and "scaling" not in met:
+            verdict = "met on random traffic (transit not run)"
+        elif all(met.values()):
             verdict = "met"
         elif met.get("open"):
             verdict = "met on random traffic, not on transit"
