@@ -214,16 +214,22 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
     situation = _situation(index.tracks, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
     best = None
-    for vid in _candidates(situation, problem, certified):
-        found = _replan(scenario, vessels[vid], paths, entry, index)
-        if found is None:
-            continue
-        new_path, breaches = found
-        cost = (breaches, len(new_path))
-        if best is None or cost < best[0]:
-            best = (cost, vid, new_path, breaches)
-        if situation.give_way is not None and breaches == 0:
-            break  # the give-way vessel managed alone: the stand-on keeps her course
+    candidates = _candidates(situation, problem, certified)
+    # First a plan that keeps every rule, vessel by vessel; only if none has one, the fewest
+    # breaches (the costly searches of a crowd are not run for a vessel another can spare them).
+    for compliant in (True, False):
+        for vid in candidates:
+            found = _replan(scenario, vessels[vid], paths, entry, index, compliant=compliant)
+            if found is None:
+                continue
+            new_path, breaches = found
+            cost = (breaches, len(new_path))
+            if best is None or cost < best[0]:
+                best = (cost, vid, new_path, breaches)
+            if situation.give_way is not None and breaches == 0:
+                break  # the give-way vessel managed alone: the stand-on keeps her course
+        if best is not None:
+            break
     if best is None:
         return None
     _, vid, new_path, breaches = best
@@ -233,10 +239,10 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
 
 
 def _replan(
-    scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int, index: FleetIndex
+    scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int, index: FleetIndex, *, compliant: bool
 ) -> tuple[Path, int] | None:
-    """A new plan for ``vessel``: one that keeps every rule, from a few steps before the encounter
-    (later starts first); else the safe plan with the fewest breaches.
+    """A new plan for ``vessel``: with ``compliant``, one that keeps every rule, from a few steps
+    before the encounter (later starts first); without, the safe plan with the fewest breaches.
 
     Each stage has a budget of expansions. Where every compliant plan is a long wait in dense
     traffic (a vessel boxed in at a crowded corner of the border, say), the strict search would
@@ -249,6 +255,8 @@ def _replan(
     takes 4 929 expansions), so the budgets change no plan there.
     """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
+    if not compliant:
+        return _fewest_breaches(planner, vessel)
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
@@ -258,7 +266,7 @@ def _replan(
         found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry, budget=left)
         if found is not None:
             return found
-    return _fewest_breaches(planner, vessel)
+    return None
 
 
 def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
