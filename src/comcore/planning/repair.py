@@ -11,9 +11,9 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    every other vessel's current plan: the give-way vessel first (crossing,
    overtaking, obstruction), either vessel in a head-on (the cheaper). It keeps the
    plan up to a few steps before the encounter and may slow down (hold a cell), go
-   wider to starboard, or pass astern; if no plan keeps the rules, the safe plan
-   with fewest breaches is taken and its breaches are reported as Rule 2(b)
-   departures. The replanned vessel is then *certified*.
+   wider to starboard, or pass astern; if neither vessel has a plan that keeps the
+   rules, the safe plan with fewest breaches is taken and its breaches are reported
+   as Rule 2(b) departures. The replanned vessel is then *certified*.
 3. **Prioritised planning** of the whole fleet with the same planner, restarting
    with a failed vessel promoted to first, at most once per vessel.
 
