@@ -201,3 +201,31 @@ def test_prioritised_planning_gives_every_vessel_a_safe_plan(monkeypatch, budget
     assert all(plans[v.id][0] == v.start and plans[v.id][-1] == v.goal for v in sc.vessels)
     assert not list(iter_conflicts(plans, sc.at_goal))
     assert validate_plan(sc, plans, holds_allowed=True) == []
+
+
+def test_fallbacks_run_only_when_no_vessel_of_the_problem_keeps_the_rules(monkeypatch):
+    from comcore.planning import repair
+    from comcore.traffic import transit_scene
+
+    problems: list[list[tuple[bool, bool]]] = []  # per replanned problem: (compliant asked, plan found)
+    real_replan, real_one = repair._replan, repair._replan_one
+
+    def replan(*args, compliant):
+        found = real_replan(*args, compliant=compliant)
+        problems[-1].append((compliant, found is not None))
+        return found
+
+    def replan_one(*args):
+        problems.append([])
+        return real_one(*args)
+
+    monkeypatch.setattr(repair, "_replan", replan)
+    monkeypatch.setattr(repair, "_replan_one", replan_one)
+    for side, seed, n in ((10, 0, 6), (10, 23, 6), (10, 17, 8), (10, 1, 12), (7, 0, 8), (7, 3, 8)):
+        assert solve(transit_scene(seed, width=side, height=side, vessels=n)).solved
+    spared = [p for p in problems if p[:2] == [(True, False), (True, True)]]
+    assert spared and all(len(p) == 2 for p in spared)  # the second vessel complied: no fallback ran
+    for attempts in problems:
+        if any(not compliant for compliant, _ in attempts):
+            assert not any(found for compliant, found in attempts if compliant)
+    assert any(not compliant for p in problems for compliant, _ in p)  # and fallbacks do run
