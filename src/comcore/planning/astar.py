@@ -16,6 +16,7 @@ bounded by the number of states, ``5 · width · height``.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from heapq import heappop, heappush
 from typing import Protocol
 
@@ -43,7 +44,7 @@ class HeadingAStar:
 
     def find_path(self, grid: Grid, vessel: Vessel) -> Path:
         width, height = grid.width, grid.height
-        blocked = {x + y * width for x, y in grid.obstacles}
+        blocked = _blocked(grid)
         sx, sy = vessel.start
         gx, gy = vessel.goal
         if vessel.start == vessel.goal:
@@ -84,6 +85,12 @@ class HeadingAStar:
             f"no path from {list(vessel.start)} to {list(vessel.goal)}"
             + ("" if vessel.heading is None else f" starting on heading {vessel.heading.name}"),
         )
+
+
+@lru_cache(maxsize=8)
+def _blocked(grid: Grid) -> frozenset[int]:
+    """The grid's land as cell indices ``x + y · width``, once per grid (not once per vessel)."""
+    return frozenset(x + y * grid.width for x, y in grid.obstacles)
 
 
 def _reconstruct(state: int, parent: dict[int, int], width: int) -> Path:
