@@ -35,8 +35,8 @@ the state space is finite. ``max_expansions`` bounds the work further.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from functools import lru_cache
 from heapq import heappop, heappush
+from weakref import WeakKeyDictionary
 
 from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
@@ -58,6 +58,9 @@ TAIL_CHECKS = 8
 _FREE = 4
 _MOVES = tuple((h, (h + 1) % 4, (h + 3) % 4) for h in range(4)) + ((0, 1, 2, 3),)
 _HOLD = 5
+#: Per fleet index (so per solve, and dropped with it), filled as the searches reach cells: the
+#: water cells one step north, east, south and west of a cell (``None`` for land or off the grid).
+_WATER: WeakKeyDictionary[FleetIndex, dict[Cell, tuple[Cell | None, ...]]] = WeakKeyDictionary()
 _OPTIONS = tuple(m + (_HOLD,) for m in _MOVES)  # the moves from each course, then the hold
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
@@ -158,7 +161,7 @@ class SpaceTimePlanner:
         closed: set[tuple[Cell, int, int, Episodes]] = set()
         index, me = self.index, self.exclude
         index.ensure_tables()
-        water_around = _water_table(grid)
+        water_around = _WATER.setdefault(index, {})
         occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
         limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
@@ -350,13 +353,6 @@ class SpaceTimePlanner:
             tail.append(nodes[n][0])
             n = nodes[n][4]
         return prefix + tuple(reversed(tail))
-
-
-@lru_cache(maxsize=8)
-def _water_table(grid: Grid) -> dict[Cell, tuple[Cell | None, ...]]:
-    """Per grid, filled as the searches reach cells: the water cells one step north, east, south
-    and west of a cell (``None`` for land or off the grid)."""
-    return {}
 
 
 def _water_around(grid: Grid, cell: Cell) -> tuple[Cell | None, ...]:
