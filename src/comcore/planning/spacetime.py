@@ -109,7 +109,6 @@ class SpaceTimePlanner:
         follow: Path | None = None,
         after: int = 0,
         budget: int | None = None,
-        penalty: int = PENALTY,
         rules: bool = True,
     ) -> tuple[Path, int] | None:
         """A plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal, found by the
@@ -123,11 +122,10 @@ class SpaceTimePlanner:
         the manoeuvre and then the rest: a vessel resumes her course once clear instead of
         the search planning anew all the way to the goal.
 
-        ``budget`` bounds the expansions of this search (else ``max_expansions`` does);
-        ``penalty`` is the cost, in steps, of one breach in soft mode. With ``rules=False`` the
-        search weighs safety alone — the water, the cells, no swaps — and the breaches of the
-        plan it finds are counted afterwards: the last resort where even the soft search would
-        drown in the open episodes of a crowd (no ``follow`` then).
+        ``budget`` bounds the expansions of this search (else ``max_expansions`` does). With
+        ``rules=False`` the search weighs safety alone — the water, the cells, no swaps — and
+        the breaches of the plan it finds are counted afterwards: the last resort where even
+        the soft search would drown in the open episodes of a crowd (no ``follow`` then).
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None`` (no plan,
         or the budget spent).
@@ -217,12 +215,12 @@ class SpaceTimePlanner:
                     # Strict: a breach only removes the move, so judging it waits until the node
                     # is expanded — most are never (the order of the search is the same).
                     new_eps, breaches = None, 0
-                npen = pen + penalty * breaches
+                npen = pen + PENALTY * breaches
                 if nxt == goal and nh != _FREE and self._goal_ok(goal, t + 1):
                     nodes.append((nxt, nh, t + 1, npen, n))
                     self.expansions += expansions
                     path = self._path(nodes, len(nodes) - 1, prefix)
-                    return path, (npen // penalty if rules else self._breaches(path, t0, nodes[0][1], start_eps))
+                    return path, (npen // PENALTY if rules else self._breaches(path, t0, nodes[0][1], start_eps))
                 if checks and nh != _FREE and nxt in resume:
                     assert follow is not None
                     ks = [k for k in resume[nxt] if k > blocked_to]
@@ -235,7 +233,7 @@ class SpaceTimePlanner:
                             nodes.append((nxt, nh, t + 1, npen, n))
                             self.expansions += expansions
                             path = self._path(nodes, len(nodes) - 1, prefix) + follow[k + 1 :]
-                            return path, npen // penalty + more
+                            return path, npen // PENALTY + more
                         # Resuming before where the rest was blocked would meet the same block.
                         blocked_to = max(blocked_to, k + stop)
                 nodes.append((nxt, nh, t + 1, npen, n))
