@@ -75,12 +75,7 @@ class FleetIndex:
         self._entries(vid, track, range(self.horizon + 1), add=True)
         self._tabled.add(vid)
         if self.stay:  # only `stay` asks when a cell is visited last (a goal is taken after that)
-            path = track.path
-            visits = self.visits
-            for t, c in enumerate(path):
-                d = visits.setdefault(c, {})
-                d[vid] = max(d.get(vid, -1), t)
-            visits.setdefault(path[-1], {})[vid] = _INF
+            self._enter_visits(vid, track.path)
 
     def _replace(self, vid: str, path: Path) -> None:
         """Swap a tabled plan for another, editing only the steps where the two differ (a replan keeps
@@ -92,14 +87,12 @@ class FleetIndex:
             self._extend(new.end + 1)  # under stay, the old plan's mooring is entered for the new steps too
         self.tracks[vid] = new
         self.ends[vid] = new.end
-        occ, zones, stay = self.occ, self.zones, self.stay
-        a_path, a_end, b_path, b_end = old.path, old.end, new.path, new.end
         # Past both ends the two agree: gone, or moored on the same cell (the goal).
-        same_rest = not stay or a_path[a_end] == b_path[b_end]
-        last = min(max(a_end, b_end) + 1, self.horizon) if same_rest else self.horizon
+        same_rest = not self.stay or old.path[-1] == new.path[-1]
+        last = min(max(old.end, new.end) + 1, self.horizon) if same_rest else self.horizon
+        occ, zones = self.occ, self.zones
         for t in range(last + 1):
-            a = a_path[t] if t <= a_end else (a_path[a_end] if stay else None)
-            b = b_path[t] if t <= b_end else (b_path[b_end] if stay else None)
+            a, b = old.cell(t), new.cell(t)
             if a == b:
                 continue
             if a is not None:
@@ -108,14 +101,20 @@ class FleetIndex:
             if b is not None:
                 occ[t].setdefault(b, []).append(vid)
                 zones[t].setdefault((b[0] >> _ZONE, b[1] >> _ZONE), []).append((vid, b))
-        if stay:
-            visits = self.visits
-            for c in set(a_path):
-                visits[c].pop(vid, None)
-            for t, c in enumerate(b_path):
-                d = visits.setdefault(c, {})
-                d[vid] = max(d.get(vid, -1), t)
-            visits.setdefault(b_path[-1], {})[vid] = _INF
+        if self.stay:
+            self._leave_visits(vid, old.path)
+            self._enter_visits(vid, new.path)
+
+    def _enter_visits(self, vid: str, path: Path) -> None:
+        visits = self.visits
+        for t, c in enumerate(path):
+            d = visits.setdefault(c, {})
+            d[vid] = max(d.get(vid, -1), t)
+        visits.setdefault(path[-1], {})[vid] = _INF
+
+    def _leave_visits(self, vid: str, path: Path) -> None:
+        for c in set(path):
+            self.visits[c].pop(vid, None)
 
     def remove(self, vid: str) -> None:
         self.version += 1
@@ -126,8 +125,7 @@ class FleetIndex:
         self._tabled.discard(vid)
         self._entries(vid, track, range(self.horizon + 1), add=False)
         if self.stay:
-            for c in set(track.path):
-                self.visits[c].pop(vid, None)
+            self._leave_visits(vid, track.path)
 
     def ensure_tables(self) -> None:
         """Build the per-step tables now, if no query has yet."""
@@ -150,7 +148,7 @@ class FleetIndex:
     def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
         occ, zones = self.occ, self.zones
         path, end, stay = track.path, track.end, track.stay
-        for t in steps:
+        for t in steps:  # Track.cell, inline: the first build enters every vessel-step
             if t <= end:
                 c = path[t]
             elif stay:
