@@ -63,7 +63,29 @@ def earliest_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE)
     return next(iter_conflicts(paths, at_goal), None)
 
 
-_SMALL = 400  # vessel-steps below which the plain scan is quicker than setting up arrays
+def _any_conflict(paths: Mapping[str, Path], pad_to: int) -> bool:
+    """The plain test for small plans: one set of occupied ``(t, cell)`` and one of moves, each
+    vessel-step looked up once (paths shorter than ``pad_to`` stay on their last cell)."""
+    taken: set[tuple[int, Cell]] = set()
+    moves: set[tuple[int, Cell, Cell]] = set()
+    for path in paths.values():
+        last = len(path) - 1
+        for t in range(max(last + 1, pad_to)):
+            c = path[t] if t <= last else path[last]
+            key = (t, c)
+            if key in taken:
+                return True
+            taken.add(key)
+            if t < last:
+                d = path[t + 1]
+                if d != c:
+                    if (t, d, c) in moves:
+                        return True
+                    moves.add((t, c, d))
+    return False
+
+
+_SMALL = 5_000  # vessel-steps below which the plain test is quicker than the arrays (measured: equal near 5 000)
 
 
 def has_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE) -> bool:
@@ -72,7 +94,7 @@ def has_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE) -> b
     horizon = max((len(p) for p in paths.values()), default=0)
     cells = sum(len(p) for p in paths.values()) if at_goal is AtGoal.LEAVE else horizon * len(paths)
     if cells <= _SMALL:
-        return earliest_conflict(paths, at_goal) is not None
+        return _any_conflict(paths, horizon if at_goal is AtGoal.STAY else 0)
     import numpy as np
 
     stay = at_goal is AtGoal.STAY
