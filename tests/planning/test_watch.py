@@ -110,3 +110,32 @@ def test_vectorised_conflict_test_agrees_with_the_scan(fleet, at_goal, vectorise
     finally:
         conflicts._SMALL = saved
     assert found == (conflicts.earliest_conflict(fleet, at_goal) is not None)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    fleets,
+    st.dictionaries(st.sampled_from(IDS), paths, min_size=1, max_size=2),
+    st.sets(st.sampled_from(IDS)),
+    st.integers(min_value=0, max_value=20),
+    st.sampled_from(list(AtGoal)),
+)
+def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified, until, at_goal):
+    """`earliest_if` answers what entering the change and asking `earliest` would (up to `until`),
+    and leaves the watch as it was."""
+    from comcore.planning.tracks import Track
+
+    trial = {v: p for v, p in trial.items() if v in fleet and v not in certified}
+    assume(trial)
+    assume(certified_pairs_conflict_free(fleet, at_goal, certified))
+    index = FleetIndex(at_goal, headings(fleet), fleet)
+    watch = ProblemWatch(index)
+    before = watch.earliest(certified)
+    changed = {v: Track(p, headings(fleet)[v], at_goal) for v, p in trial.items()}
+    answer = watch.earliest_if(changed, certified, until)
+    assert watch.earliest(certified) == before  # nothing entered
+    entered = ProblemWatch(FleetIndex(at_goal, headings(fleet), {**fleet, **trial}))
+    expected = entered.earliest(certified)
+    if expected is not None and expected.key[0] > until:
+        expected = None
+    assert answer == expected

@@ -87,7 +87,7 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
         if splices_used < max_iterations and not (set(problem.vessels) & certified):
             local = _paper_manoeuvre(scenario, vessels, paths, problem, certified, index, watch)
         if local is not None:
-            splices_used += 1  # the manoeuvre is already applied (it was tried in place)
+            splices_used += 1  # the manoeuvre is already applied
             _record(nodes, encounters, problem, local.encounter, local.splices)
             continue
         replanned = _replan_one(scenario, vessels, paths, problem, certified, index)
@@ -169,8 +169,9 @@ def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) 
 
 
 def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, index, watch) -> Resolution | None:  # type: ignore[no-untyped-def]
-    """The paper's manoeuvre for ``problem``, tried in place: kept (applied) if it moves the earliest
-    problem later, else undone and ``None``."""
+    """The paper's manoeuvre for ``problem``: applied and returned if it moves the earliest problem
+    later (judged on trial by :meth:`ProblemWatch.earliest_if`, before anything is entered), else
+    ``None``."""
     c = problem.conflict
     if c is None:
         return None
@@ -181,15 +182,16 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, inde
         outcome = r if isinstance(r, Resolution) else None
     if outcome is None:
         return None
-    before = {s.vessel: paths[s.vessel] for s in outcome.splices}
-    _apply(outcome.splices, paths, index, watch)
-    after = watch.earliest(certified)
+    trial = dict(paths)
+    for s in outcome.splices:
+        trial[s.vessel] = s.apply(trial[s.vessel])
+    changed = {v: Track(trial[v], index.headings.get(v), scenario.at_goal) for v in {s.vessel for s in outcome.splices}}
+    # Judged before it is entered: most manoeuvres of a crowd are refused, and entering one and
+    # taking it out again costs two updates of the index and of the watch.
+    after = watch.earliest_if(changed, certified, problem.key[0])
     if after is not None and after.key <= problem.key:
-        for vid, path in before.items():
-            paths[vid] = path
-            index.set(vid, path)
-            watch.update(vid)
         return None
+    _apply(outcome.splices, paths, index, watch)
     return outcome
 
 

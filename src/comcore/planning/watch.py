@@ -79,6 +79,68 @@ class ProblemWatch:
             return self.best[pair]
         return None
 
+    def earliest_if(self, changed: Mapping[str, Track], certified: Set[str], until: int) -> Problem | None:
+        """What :meth:`earliest` would answer if the vessels of ``changed`` had those tracks — when
+        that problem's ``key[0]`` is at most ``until``; else ``None``. Nothing is changed: a trial
+        plan that brings a problem earlier is refused without being entered (and taken out again).
+
+        The pairs of the changed vessels are judged on their steps up to ``until // 2`` only (a
+        problem at step ``t`` has ``key[0]`` of ``2t`` or ``2t + 1``); the other pairs' earliest
+        problem is read from the heap.
+        """
+        index, heap = self.index, self._heap
+        index.ensure_tables()
+        # The other pairs: the first live entry of the heap not of a changed vessel.
+        aside = []
+        other: Problem | None = None
+        while heap:
+            entry = heap[0]
+            _, pair, version = entry
+            if self._version.get(pair) != version or (pair[0] in certified and pair[1] in certified):
+                heappop(heap)  # dead for good, as in `earliest`
+                continue
+            if pair[0] in changed or pair[1] in changed:
+                aside.append(heappop(heap))
+                continue
+            other = self.best[pair]
+            break
+        for entry in aside:
+            heappush(heap, entry)
+        found = [] if other is None else [other]
+        # The changed vessels' pairs, judged anew on the steps that matter.
+        last_step = until // 2
+        near_of, tracks = index.near_of, index.tracks
+        movers = sorted(changed)
+        for i, v in enumerate(movers):
+            tr = changed[v]
+            last = max(index.horizon, tr.end + 1) if index.stay else tr.end
+            steps: dict[str, list[int]] = {}
+            for t in range(min(last, last_step) + 1):
+                c = tr.cell(t)
+                if c is None:
+                    continue
+                ws = near_of(c, t, v)
+                if ws:
+                    for w in ws:
+                        if w not in changed:
+                            steps.setdefault(w, []).append(t)
+                for w in movers[i + 1 :]:
+                    d = changed[w].cell(t)
+                    if d is not None and abs(c[0] - d[0]) <= CQ_RANGE and abs(c[1] - d[1]) <= CQ_RANGE:
+                        steps.setdefault(w, []).append(t)
+            for w, ts in steps.items():
+                if v in certified and w in certified:
+                    continue
+                a, b = (v, w) if v < w else (w, v)
+                ta, tb = (changed.get(a) or tracks[a]), (changed.get(b) or tracks[b])
+                _, problem = judge_pair(a, b, ta, tb, ts, first_only=True)
+                if problem is not None:
+                    found.append(problem)
+        if not found:
+            return None
+        best = min(found, key=_order)
+        return best if best.key[0] <= until else None
+
     def pairs(self) -> Iterable[tuple[Pair, list[int]]]:
         """Every pair that comes within range, with its in-range steps, in pair order."""
         return sorted(self.steps.items())
