@@ -229,3 +229,30 @@ def test_fallbacks_run_only_when_no_vessel_of_the_problem_keeps_the_rules(monkey
         if any(not compliant for compliant, _ in attempts):
             assert not any(found for compliant, found in attempts if compliant)
     assert any(not compliant for p in problems for compliant, _ in p)  # and fallbacks do run
+
+
+def test_a_vessel_that_cannot_beat_the_plan_in_hand_is_not_searched(monkeypatch):
+    """In a head-on either vessel may act and the cheaper plan wins: the second vessel is not
+    searched when even her straightest plan would not be cheaper — and the fleet plans are the
+    same as when every candidate is searched."""
+    from comcore.planning import repair
+    from comcore.traffic import random_scene, transit_scene
+
+    scenes = [transit_scene(s, width=16, height=16, vessels=12) for s in range(6)]
+    scenes += [random_scene(s, width=24, height=24, vessels=40) for s in range(3)]
+    searched = []
+    real_replan = repair._replan
+
+    def replan(scenario, vessel, *args, **kwargs):
+        searched.append(vessel.id)
+        return real_replan(scenario, vessel, *args, **kwargs)
+
+    monkeypatch.setattr(repair, "_replan", replan)
+    skipping = [solve(sc) for sc in scenes]
+    fewer = len(searched)
+    searched.clear()
+    monkeypatch.setattr(repair, "_fewest_cells", lambda vessel: -1)  # no bound: every candidate searched
+    every = [solve(sc) for sc in scenes]
+    assert len(searched) > fewer  # the bound spared some searches
+    for a, b in zip(skipping, every, strict=True):
+        assert (a.paths, a.encounters, a.departures) == (b.paths, b.encounters, b.departures)

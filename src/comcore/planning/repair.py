@@ -221,6 +221,8 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
     # breaches (the costly searches of a crowd are not run for a vessel another can spare them).
     for compliant in (True, False):
         for vid in candidates:
+            if best is not None and best[0] <= (0, _fewest_cells(vessels[vid])):
+                continue  # she cannot beat the plan in hand (no plan of hers is shorter): not searched
             found = _replan(scenario, vessels[vid], paths, entry, index, compliant=compliant)
             if found is None:
                 continue
@@ -238,6 +240,12 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
     manoeuvre = _manoeuvre_name(situation, vid, paths[vid], new_path, breaches)
     encounter = _encounter(problem, situation, manoeuvre, paths, {vid: new_path}, departure=breaches > 0)
     return vid, new_path, encounter
+
+
+def _fewest_cells(vessel: Vessel) -> int:
+    """A lower bound on the length of any plan of ``vessel``: one cell a step, start to goal."""
+    (sx, sy), (gx, gy) = vessel.start, vessel.goal
+    return abs(sx - gx) + abs(sy - gy) + 1
 
 
 def _replan(
