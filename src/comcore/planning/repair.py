@@ -148,9 +148,10 @@ def _record(nodes, encounters, problem, encounter, splices) -> None:  # type: ig
 
 def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
     for s in splices:
+        old = index.tracks[s.vessel]
         paths[s.vessel] = s.apply(paths[s.vessel])
         index.set(s.vessel, paths[s.vessel])
-        watch.update(s.vessel)
+        watch.update(s.vessel, old)
 
 
 def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) -> Outcome:  # type: ignore[no-untyped-def]

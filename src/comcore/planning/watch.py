@@ -52,17 +52,26 @@ class ProblemWatch:
         for pair, steps in in_range_steps(index.tracks, index.stay).items():
             self._record(pair, steps)
 
-    def update(self, vid: str) -> None:
-        """Recompute the pairs of ``vid``, whose plan has just changed in the index."""
+    def update(self, vid: str, old: Track | None = None) -> None:
+        """Recompute the pairs of ``vid``, whose plan has just changed in the index.
+
+        With ``old`` (her plan before the change) the in-range steps before the first step where
+        the two plans differ are kept — the others' plans have not changed, so neither have those
+        steps — and only the rest of the new plan is looked at (a replan keeps a prefix)."""
+        tr = self.index.tracks.get(vid)
+        first = _first_difference(old, tr) if old is not None and tr is not None else 0
+        kept: dict[str, list[int]] = {}
         for w in self.partners.pop(vid, set()):
             pair = (vid, w) if vid < w else (w, vid)
             self.partners[w].discard(vid)
-            self.steps.pop(pair, None)
+            steps = self.steps.pop(pair, None)
+            if first and steps and steps[0] < first:
+                kept[w] = [t for t in steps if t < first]
             self.best.pop(pair, None)
             self._version[pair] = self._version.get(pair, 0) + 1
         self.partners[vid] = set()
-        if vid in self.index.tracks:
-            self._scan(vid, later_only=False)
+        if tr is not None:
+            self._scan(vid, later_only=False, since=first, kept=kept)
 
     def earliest(self, certified: Set[str]) -> Problem | None:
         """The first problem in time among pairs with at least one uncertified vessel.
@@ -145,14 +154,14 @@ class ProblemWatch:
         """Every pair that comes within range, with its in-range steps, in pair order."""
         return sorted(self.steps.items())
 
-    def _scan(self, v: str, *, later_only: bool) -> None:
+    def _scan(self, v: str, *, later_only: bool, since: int = 0, kept: dict[str, list[int]] | None = None) -> None:
         index = self.index
         index.ensure_tables()
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
-        found: dict[str, list[int]] = {}
+        found: dict[str, list[int]] = kept if kept is not None else {}
         near_of = index.near_of
-        for t in range(last + 1):
+        for t in range(since, last + 1):
             c = tr.cell(t)
             if c is None:
                 continue
@@ -176,6 +185,17 @@ class ProblemWatch:
         if problem is not None:
             self.best[pair] = problem
             heappush(self._heap, (_order(problem), pair, version))
+
+
+def _first_difference(old: Track, new: Track) -> int:
+    """A step up to which the two plans agree: the first where their cells differ, or where the
+    shorter one ends (an earlier step than the true first difference is safe, only slower)."""
+    a, b = old.path, new.path
+    n = min(len(a), len(b))
+    for t in range(n):
+        if a[t] != b[t]:
+            return t
+    return n
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
