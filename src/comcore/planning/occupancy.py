@@ -12,7 +12,7 @@ costs the length of the plans changed, not of the whole fleet's.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 
 from comcore.model.conflict import Path
 from comcore.model.geometry import Cell, Heading
@@ -91,7 +91,7 @@ class FleetIndex:
         same_rest = not self.stay or old.path[-1] == new.path[-1]
         last = min(max(old.end, new.end) + 1, self.horizon) if same_rest else self.horizon
         occ, zones = self.occ, self.zones
-        for t in range(last + 1):
+        for t in range(old.agrees_until(new), last + 1):
             a, b = old.cell(t), new.cell(t)
             if a == b:
                 continue
@@ -145,9 +145,11 @@ class FleetIndex:
             for vid in self._tabled:
                 self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
-    def _entries(self, vid: str, track: Track, steps: Iterable[int], *, add: bool) -> None:
+    def _entries(self, vid: str, track: Track, steps: range, *, add: bool) -> None:
         occ, zones = self.occ, self.zones
         path, end, stay = track.path, track.end, track.stay
+        if not stay and steps.stop > end + 1:
+            steps = range(steps.start, end + 1)  # she has left the area after her last step
         for t in steps:  # Track.cell, inline: the first build enters every vessel-step
             if t <= end:
                 c = path[t]

@@ -330,7 +330,7 @@ def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breach
 
 
 def _without_holds(path: Path) -> Path:
-    return tuple(c for k, c in enumerate(path) if k == 0 or c != path[k - 1])
+    return path[:1] + tuple(c for c, before in zip(path[1:], path[:-1], strict=True) if c != before)
 
 
 def _encounter(

@@ -61,3 +61,13 @@ class Track:
 
     def under_way(self, t: int) -> bool:
         return 0 < self.end and t <= self.end
+
+    def agrees_until(self, other: Track) -> int:
+        """A step up to which the two plans put the vessel in the same cells: the first where they
+        differ, or where the shorter one ends (at or before the first difference)."""
+        a, b = self.path, other.path
+        n = min(len(a), len(b))
+        for t in range(n):
+            if a[t] != b[t]:
+                return t
+        return n

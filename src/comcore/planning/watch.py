@@ -59,7 +59,7 @@ class ProblemWatch:
         the two plans differ are kept — the others' plans have not changed, so neither have those
         steps — and only the rest of the new plan is looked at (a replan keeps a prefix)."""
         tr = self.index.tracks.get(vid)
-        first = _first_difference(old, tr) if old is not None and tr is not None else 0
+        first = old.agrees_until(tr) if old is not None and tr is not None else 0
         kept: dict[str, list[int]] = {}
         for w in self.partners.pop(vid, set()):
             pair = (vid, w) if vid < w else (w, vid)
@@ -185,17 +185,6 @@ class ProblemWatch:
         if problem is not None:
             self.best[pair] = problem
             heappush(self._heap, (_order(problem), pair, version))
-
-
-def _first_difference(old: Track, new: Track) -> int:
-    """A step up to which the two plans agree: the first where their cells differ, or where the
-    shorter one ends (an earlier step than the true first difference is safe, only slower)."""
-    a, b = old.path, new.path
-    n = min(len(a), len(b))
-    for t in range(n):
-        if a[t] != b[t]:
-            return t
-    return n
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
