@@ -2,6 +2,8 @@
 
 import csv
 
+import pytest
+
 from comcore.bench import run as bench_run
 from comcore.bench.movingai import data_path, movingai_scenario, read_map, read_scen
 from comcore.bench.peers import run_peer
@@ -103,3 +105,37 @@ def test_targets_are_worked_out_from_the_rows():
     assert verdicts["1000 vessels on 256×256 open water"] == "not met"
     assert verdicts["phase 2 ≤ phase 1 on sparse traffic (transit, ≤ 10 vessels)"] == "met"
     assert verdicts["the paper's 7×7 scenes under 1 ms in-process"] == "met"
+
+
+@pytest.mark.parametrize(
+    ("durations", "runs", "best"),
+    [
+        ([0.125] * 30, 8, 0.125),  # short: repeated within a second in all
+        ([0.01] * 30, 20, 0.01),  # at most 20 runs
+        ([4.0, 3.5, 3.8, 1.0], 3, 3.5),  # longer: up to 3 runs within 15 s
+        ([7.0, 6.0, 1.0], 2, 6.0),  # a third would not fit in 15 s
+        ([16.0, 1.0], 1, 16.0),  # too long to repeat
+    ],
+)
+def test_timings_are_the_best_of_a_few_runs(monkeypatch, durations, runs, best):
+    now = [0.0]
+    calls = []
+
+    def perf_counter():
+        return now[0]
+
+    def run():
+        now[0] += durations[len(calls)]
+        calls.append(1)
+        return len(calls)
+
+    monkeypatch.setattr(bench_run, "_clock", perf_counter)
+    took, out = bench_run.best_of(run)
+    assert len(calls) == runs and took == pytest.approx(best)
+    assert durations[out - 1] == pytest.approx(best)  # the result of the best run is kept
+
+
+def test_a_failed_run_is_not_repeated_nor_kept(monkeypatch):
+    results = iter([None, "plan", "plan"])
+    took, out = bench_run.best_of(lambda: next(results), ok=lambda r: r is not None)
+    assert out is None  # the first run failed: reported as it is, not retried into a success

@@ -9,7 +9,6 @@ validator: ``conflict_free`` says whether it is safe (no shared cell, no swap) a
 
 from __future__ import annotations
 
-import time
 from typing import Any
 
 from comcore.model.scenario import Scenario
@@ -24,18 +23,23 @@ def run_peer(name: str, scenario: Scenario, time_limit: float) -> dict[str, Any]
     from pymapf.core.grid import GridMap
     from pymapf.core.solver import Agent, MAPFProblem, get_solver
 
+    from comcore.bench.run import best_of  # (run imports this module: not at the top)
+
     g = scenario.grid
     H = g.height
     rows = [[1 if (x, H - 1 - r) in g.obstacles else 0 for x in range(g.width)] for r in range(H)]
     agents = [Agent(v.id, (H - 1 - v.start[1], v.start[0]), (H - 1 - v.goal[1], v.goal[0])) for v in scenario.vessels]
     problem = MAPFProblem(GridMap(rows), agents)
-    solver = get_solver(name, time_limit=time_limit)
-    t0 = time.perf_counter()
-    try:
-        sol = solver.solve(problem)
-    except Exception as exc:  # noqa: BLE001 - a peer's failure is a result, not our crash
-        return {"solved": False, "total_s": time.perf_counter() - t0, "note": f"{type(exc).__name__}"}
-    elapsed = time.perf_counter() - t0
+
+    def run() -> Any:
+        try:
+            return get_solver(name, time_limit=time_limit).solve(problem)
+        except Exception as exc:  # noqa: BLE001 - a peer's failure is a result, not our crash
+            return exc
+
+    elapsed, sol = best_of(run, ok=lambda s: s is not None and not isinstance(s, Exception))
+    if isinstance(sol, Exception):
+        return {"solved": False, "total_s": elapsed, "note": f"{type(sol).__name__}"}
     if sol is None:
         return {"solved": False, "total_s": elapsed, "note": "no solution within the limit"}
     paths = {a: tuple((c, H - 1 - r) for r, c in p) for a, p in sol.paths.items()}
