@@ -42,6 +42,7 @@ __all__ = [
     "B_GIVES_WAY",
     "NOT_JUDGED",
     "entry_code",
+    "CODE_OF_TURN",
     "new_episode",
     "step_violations",
     "judge_plan",
@@ -53,18 +54,18 @@ HEAD_ON, A_GIVES_WAY, B_GIVES_WAY, NOT_JUDGED = 0, 1, 2, 3
 CQ_RANGE = 2
 
 
+#: The code of an episode of two vessels under way, by the quarter turns clockwise from a's
+#: entry course to b's: the same course is overtaking (judged elsewhere); a half turn head-on;
+#: b's course a's turned to port (three quarters) means b comes from a's starboard side, so a
+#: keeps out of the way. Indexed directly by the planner's hot loop.
+CODE_OF_TURN = (NOT_JUDGED, B_GIVES_WAY, HEAD_ON, A_GIVES_WAY)
+
+
 def entry_code(ha: int | None, hb: int | None, a_under_way: bool, b_under_way: bool) -> int:
-    """How an episode entered on courses ``ha`` and ``hb`` is judged."""
+    """How an episode entered on courses ``ha`` and ``hb`` is judged (:data:`CODE_OF_TURN`)."""
     if ha is None or hb is None or not (a_under_way and b_under_way):
         return NOT_JUDGED
-    turn = (hb - ha) % 4  # quarter turns clockwise from a's course to b's (plain ints: this is a hot path)
-    if turn == 2:
-        return HEAD_ON
-    if turn == 3:  # b's course is a's turned to port: b comes from a's starboard side, a keeps out of the way
-        return A_GIVES_WAY
-    if turn == 1:
-        return B_GIVES_WAY
-    return NOT_JUDGED  # same course: overtaking, judged elsewhere
+    return CODE_OF_TURN[(hb - ha) % 4]
 
 
 _STARBOARD = (("14", "starboard"),)

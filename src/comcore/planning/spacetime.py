@@ -43,7 +43,7 @@ from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
-from comcore.planning.close_quarters import NOT_JUDGED, entry_code, step_violations
+from comcore.planning.close_quarters import CODE_OF_TURN, NOT_JUDGED, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track
 
@@ -302,27 +302,30 @@ class SpaceTimePlanner:
         if near is None:
             return (), 0
         tracks = self.index.tracks
-        active = {e[0]: e for e in eps} if eps else None
         out = []
         breaches = 0
-        for k in near:
+        i, n_eps = 0, len(eps)
+        for k in near:  # both in id order: walked together, so the episodes come out in id order too
+            while i < n_eps and eps[i][0] < k:
+                i += 1  # an episode with a vessel no longer in range: closed
             tr = tracks[k]
             end = tr.end
             under_way = 0 < end and t <= end  # Track.under_way, inline (hot path)
-            e = active.get(k) if active else None
-            if e is None:
-                hk = tr.courses[t if t < end else end]
-                e = (k, entry_code(h, hk, True, under_way), h, 0 if hk is None else int(hk))
+            if i < n_eps and eps[i][0] == k:
+                e = eps[i]
                 out.append(e)
                 if e[1] != NOT_JUDGED and under_way:
-                    breaches += len(step_violations(e[1], e[2], e[3], None, nxt, None, tr.path[t]))
+                    path = tr.path
+                    breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
                 continue
-            out.append(e)
-            if e[1] != NOT_JUDGED and under_way:
-                path = tr.path
-                breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
-        if len(out) > 1:
-            out.sort()
+            hk = tr.courses[t if t < end else end]
+            if hk is None:
+                out.append((k, NOT_JUDGED, h, 0))
+                continue
+            code = CODE_OF_TURN[(hk - h) % 4] if under_way else NOT_JUDGED  # entry_code, own vessel under way
+            out.append((k, code, h, int(hk)))
+            if code != NOT_JUDGED:
+                breaches += len(step_violations(code, h, int(hk), None, nxt, None, tr.path[t]))
         return tuple(out), breaches
 
     def _episodes_along(self, own: Track, t_end: int) -> Episodes:
