@@ -52,20 +52,18 @@ class HeadingAStar:
         start = (sx + sy * width) * 5 + (_FREE if vessel.heading is None else int(vessel.heading))
         g_score = {start: 0}
         parent: dict[int, int] = {}
-        closed: set[int] = set()
-        heap = [(abs(gx - sx) + abs(gy - sy), 0, 0, start)]
+        # Entries (f, -g, order of generation, state, x, y): the order is unique, so the cell rides
+        # along without ever being compared (no divmod per expansion).
+        heap = [(abs(gx - sx) + abs(gy - sy), 0, 0, start, sx, sy)]
         counter = 0
         while heap:
-            _, neg_g, _, state = heappop(heap)
-            if state in closed:
-                continue
-            closed.add(state)
-            idx, h = divmod(state, 5)
-            y, x = divmod(idx, width)
+            _, neg_g, _, state, x, y = heappop(heap)
+            if -neg_g > g_score[state]:
+                continue  # reached again at a lower cost since this entry was pushed: expanded then
             if x == gx and y == gy:
                 return _reconstruct(state, parent, width)
             g = -neg_g + 1
-            for nh in _MOVES[h]:
+            for nh in _MOVES[state % 5]:
                 dx, dy = DELTAS[nh]
                 nx, ny = x + dx, y + dy
                 if not (0 <= nx < width and 0 <= ny < height):
@@ -74,12 +72,13 @@ class HeadingAStar:
                 if nidx in blocked:
                     continue
                 nstate = nidx * 5 + nh
-                if nstate in closed or g_score.get(nstate, g + 1) <= g:
+                # A state expanded already has its least cost (consistent heuristic): never pushed again.
+                if g_score.get(nstate, g + 1) <= g:
                     continue
                 g_score[nstate] = g
                 parent[nstate] = state
                 counter += 1
-                heappush(heap, (g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate))
+                heappush(heap, (g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate, nx, ny))
         raise NoPathError(
             vessel.id,
             f"no path from {list(vessel.start)} to {list(vessel.goal)}"
