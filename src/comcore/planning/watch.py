@@ -71,7 +71,7 @@ class ProblemWatch:
             self._version[pair] = self._version.get(pair, 0) + 1
         self.partners[vid] = set()
         if tr is not None:
-            self._scan(vid, later_only=False, since=first, kept=kept)
+            self._scan(vid, since=first, kept=kept)
 
     def earliest(self, certified: Set[str]) -> Problem | None:
         """The first problem in time among pairs with at least one uncertified vessel.
@@ -118,25 +118,23 @@ class ProblemWatch:
         found = [] if other is None else [other]
         # The changed vessels' pairs, judged anew on the steps that matter.
         last_step = until // 2
-        near_of, tracks = index.near_of, index.tracks
+        tracks = index.tracks
         movers = sorted(changed)
         for i, v in enumerate(movers):
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
-            steps: dict[str, list[int]] = {}
-            for t in range(min(last, last_step) + 1):
+            window = range(min(last, last_step) + 1)
+            steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
+            for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
                 if c is None:
                     continue
-                ws = near_of(c, t, v)
-                if ws:
-                    for w in ws:
-                        if w not in changed:
-                            steps.setdefault(w, []).append(t)
                 for w in movers[i + 1 :]:
                     d = changed[w].cell(t)
                     if d is not None and abs(c[0] - d[0]) <= CQ_RANGE and abs(c[1] - d[1]) <= CQ_RANGE:
                         steps.setdefault(w, []).append(t)
+            for w in steps:
+                steps[w].sort()
             for w, ts in steps.items():
                 if v in certified and w in certified:
                     continue
@@ -154,22 +152,12 @@ class ProblemWatch:
         """Every pair that comes within range, with its in-range steps, in pair order."""
         return sorted(self.steps.items())
 
-    def _scan(self, v: str, *, later_only: bool, since: int = 0, kept: dict[str, list[int]] | None = None) -> None:
+    def _scan(self, v: str, *, since: int = 0, kept: dict[str, list[int]] | None = None) -> None:
         index = self.index
-        index.ensure_tables()
+        index.ensure_tables()  # (before the horizon is read: building the tables sets it)
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
-        found: dict[str, list[int]] = kept if kept is not None else {}
-        near_of = index.near_of
-        for t in range(since, last + 1):
-            c = tr.cell(t)
-            if c is None:
-                continue
-            ws = near_of(c, t, v)
-            if ws:
-                for w in ws:
-                    if not later_only or w > v:
-                        found.setdefault(w, []).append(t)
+        found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
         for w, steps in found.items():
             self._record((v, w) if v < w else (w, v), steps)
 
@@ -185,6 +173,24 @@ class ProblemWatch:
         if problem is not None:
             self.best[pair] = problem
             heappush(self._heap, (_order(problem), pair, version))
+
+
+def _in_range_steps_of(
+    index: FleetIndex, v: str, tr: Track, steps: range, found: dict[str, list[int]], skip: Set[str] = frozenset()
+) -> dict[str, list[int]]:
+    """``found``, with the ``steps`` at which each other vessel (but those in ``skip``) is within range
+    of ``v`` on track ``tr``, appended in order (the index's tables built)."""
+    near_of = index.near_of
+    for t in steps:
+        c = tr.cell(t)
+        if c is None:
+            continue
+        ws = near_of(c, t, v)
+        if ws:
+            for w in ws:
+                if w not in skip:
+                    found.setdefault(w, []).append(t)
+    return found
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
