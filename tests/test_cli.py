@@ -234,3 +234,21 @@ def test_demo_works_without_dask_or_pyarrow(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "paper-head-on.png").exists()
+
+
+def test_a_search_limit_leaves_the_plan_unresolved_with_the_reason(tmp_path, capsys):
+    ten = str(scenario_path("paper-ten-vessels"))
+    out = tmp_path / "ten.json"
+    assert main(["solve", ten, "--max-expansions", "5", "-o", str(out)]) == 1
+    assert json.loads(out.read_text())["status"] == "unresolved"
+    assert "search limit reached (5 expansions in all)" in capsys.readouterr().err
+    assert main(["solve", ten, "--max-expansions", "1000000", "-o", str(out)]) == 0
+
+
+@pytest.mark.parametrize("bad", ["0", "-3"])
+def test_a_search_limit_must_be_positive(tmp_path, capsys, bad):
+    out = tmp_path / "x.json"
+    assert main(["solve", HEAD_ON, "--max-expansions", bad, "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--max-expansions" in err[0] and "positive" in err[0]
+    assert not out.exists()

@@ -43,6 +43,13 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="print the solution JSON instead of a summary")
     s.add_argument("--max-iterations", type=int, metavar="N", help="bound on the paper's manoeuvres (nodes)")
     s.add_argument(
+        "--max-expansions",
+        type=int,
+        metavar="N",
+        help="bound on the work of conflict resolution: space-time search expansions in all "
+        "(about 100 000 a second); past it the plan is reported unresolved (exit 1)",
+    )
+    s.add_argument(
         "--method",
         choices=METHODS,
         default="comcore",
@@ -134,12 +141,16 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _solve(args: argparse.Namespace) -> int:
     if args.max_iterations is not None and args.max_iterations < 0:
         raise InputError("--max-iterations", None, "must be a non-negative integer")
+    if args.max_expansions is not None and args.max_expansions <= 0:
+        raise InputError("--max-expansions", None, f"must be a positive integer, not {args.max_expansions}")
     scenarios = [load_scenario(p) for p in args.scenarios]  # all checked before anything is written
     targets = _targets(args.out, scenarios)
     code = EXIT_OK
     for scenario in scenarios:
         try:
-            solution = solve(scenario, method=args.method, max_iterations=args.max_iterations)
+            solution = solve(
+                scenario, method=args.method, max_iterations=args.max_iterations, max_expansions=args.max_expansions
+            )
         except NoPathError as exc:
             print(f"comcore: {scenario.name}: unsolvable: {exc}", file=sys.stderr)
             code = EXIT_UNSOLVED

@@ -256,3 +256,43 @@ def test_a_vessel_that_cannot_beat_the_plan_in_hand_is_not_searched(monkeypatch)
     assert len(searched) > fewer  # the bound spared some searches
     for a, b in zip(skipping, every, strict=True):
         assert (a.paths, a.encounters, a.departures) == (b.paths, b.encounters, b.departures)
+
+
+@pytest.mark.parametrize("limit", [1, 40, 300, 2000])
+def test_the_search_limit_bounds_the_work_of_a_solve(monkeypatch, paper, limit):
+    """The expansions of every search of the solve together stay within ``max_expansions``; a solve
+    stopped by it says so, is the same every time, and a limit it never reaches changes nothing."""
+    from comcore.planning import spacetime
+
+    sc = paper("paper-ten-vessels")
+    free = solve(sc)
+    spent = []
+    real = spacetime.SpaceTimePlanner.plan
+
+    def plan(self, *args, **kwargs):
+        before = self.expansions
+        found = real(self, *args, **kwargs)
+        spent.append(self.expansions - before)
+        return found
+
+    monkeypatch.setattr(spacetime.SpaceTimePlanner, "plan", plan)
+    limited = solve(sc, max_expansions=limit)
+    assert sum(spent) <= limit
+    again = solve(sc, max_expansions=limit)
+    assert (again.status, again.paths, again.encounters) == (limited.status, limited.paths, limited.encounters)
+    if sum(spent[: len(spent) // 2]) < limit:  # the limit never reached: as if there were none
+        assert limited.solved and (limited.paths, limited.encounters) == (free.paths, free.encounters)
+    else:
+        (u,) = limited.unresolved
+        assert f"search limit reached ({limit} expansion{'' if limit == 1 else 's'} in all)" in u.reason
+
+
+def test_the_search_limit_is_met_by_the_fleet_plan_of_a_larger_scene(monkeypatch):
+    from comcore.traffic import random_scene
+
+    sc = random_scene(3, width=24, height=24, vessels=40)
+    free = solve(sc)
+    assert free.solved and free.encounters
+    assert solve(sc, max_expansions=10**7).paths == free.paths
+    cut = solve(sc, max_expansions=50)
+    assert not cut.solved and "search limit reached" in cut.unresolved[0].reason

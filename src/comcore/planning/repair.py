@@ -63,8 +63,36 @@ class Outcome:
     departures: list[Departure]
 
 
-def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int) -> Outcome:
-    """Run the extended solution list from the phase-1 paths."""
+class Work:
+    """The space-time search expansions a solve may still spend: ``limit`` in all (``None``: no
+    limit). Counted in expansions, not seconds, so that a limited solve is as deterministic as
+    an unlimited one."""
+
+    def __init__(self, limit: int | None = None) -> None:
+        self.limit = limit
+        self.spent = 0
+
+    @property
+    def out(self) -> bool:
+        return self.limit is not None and self.spent >= self.limit
+
+    def search(self, planner: SpaceTimePlanner, vessel: Vessel, prefix: Path, *, budget: int | None = None, **kw):  # type: ignore[no-untyped-def]
+        """``planner.plan`` within what is left (and ``budget``), the expansions counted."""
+        if self.limit is not None:
+            left = max(0, self.limit - self.spent)
+            budget = left if budget is None else min(budget, left)
+        before = planner.expansions
+        found = planner.plan(vessel, prefix, budget=budget, **kw)
+        self.spent += planner.expansions - before
+        return found
+
+
+def repair(
+    scenario: Scenario, initial: Mapping[str, Path], max_iterations: int, max_expansions: int | None = None
+) -> Outcome:
+    """Run the extended solution list from the phase-1 paths; its searches may spend at most
+    ``max_expansions`` expansions in all (``None``: no limit), else the plan is left unresolved."""
+    work = Work(max_expansions)
     vessels = {v.id: v for v in scenario.vessels}
     paths = dict(initial)
     certified: set[str] = set()
@@ -90,7 +118,7 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
             splices_used += 1  # the manoeuvre is already applied
             _record(nodes, encounters, problem, local.encounter, local.splices)
             continue
-        replanned = _replan_one(scenario, vessels, paths, problem, certified, index)
+        replanned = _replan_one(scenario, vessels, paths, problem, certified, index, work)
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
@@ -98,16 +126,17 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
             _apply((splice,), paths, index, watch)
             _record(nodes, encounters, problem, encounter, (splice,))
             continue
+        if work.out:
+            return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
         if prioritised_done:
             return _give_up(
                 scenario, paths, nodes, encounters, problem, "no safe plan found after prioritised planning"
             )
         prioritised_done = True
-        whole = _prioritised(scenario, vessels)
+        whole = _prioritised(scenario, vessels, work)
         if whole is None:
-            return _give_up(
-                scenario, paths, nodes, encounters, problem, "no vessel order gives every vessel a safe plan"
-            )
+            reason = _spent(work) if work.out else "no vessel order gives every vessel a safe plan"
+            return _give_up(scenario, paths, nodes, encounters, problem, reason)
         situation = _situation(index.tracks, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
@@ -122,6 +151,11 @@ def repair(scenario: Scenario, initial: Mapping[str, Path], max_iterations: int)
     # With no vessel certified, every pair's problems were eligible and the watch found none: nothing to report.
     departures = _departures(watch) if certified else []
     return Outcome(paths, nodes, encounters, [], departures)
+
+
+def _spent(work: Work) -> str:
+    n = work.limit
+    return f"search limit reached ({n} expansion{'' if n == 1 else 's'} in all): the plan is left as it stands"
 
 
 def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | None:
@@ -213,7 +247,9 @@ def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> 
     return [v for v in order if v and v not in certified]
 
 
-def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
+def _replan_one(
+    scenario, vessels, paths, problem: Problem, certified, index, work
+) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
     situation = _situation(index.tracks, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
     best = None
@@ -224,7 +260,7 @@ def _replan_one(scenario, vessels, paths, problem: Problem, certified, index) ->
         for vid in candidates:
             if best is not None and best[0] <= (0, _fewest_cells(vessels[vid])):
                 continue  # she cannot beat the plan in hand (no plan of hers is shorter): not searched
-            found = _replan(scenario, vessels[vid], paths, entry, index, compliant=compliant)
+            found = _replan(scenario, vessels[vid], paths, entry, index, work, compliant=compliant)
             if found is None:
                 continue
             new_path, breaches = found
@@ -250,7 +286,14 @@ def _fewest_cells(vessel: Vessel) -> int:
 
 
 def _replan(
-    scenario: Scenario, vessel: Vessel, paths: Mapping[str, Path], entry: int, index: FleetIndex, *, compliant: bool
+    scenario: Scenario,
+    vessel: Vessel,
+    paths: Mapping[str, Path],
+    entry: int,
+    index: FleetIndex,
+    work: Work,
+    *,
+    compliant: bool,
 ) -> tuple[Path, int] | None:
     """A new plan for ``vessel``: with ``compliant``, one that keeps every rule, from a few steps
     before the encounter (later starts first); without, the safe plan with the fewest breaches.
@@ -267,29 +310,30 @@ def _replan(
     """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     if not compliant:
-        return _fewest_breaches(planner, vessel)
+        return _fewest_breaches(planner, vessel, work)
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
         left = STRICT_BUDGET - planner.expansions
         if left <= 0:
             break
-        found = planner.plan(vessel, own[: t_from + 1], strict=True, follow=own, after=entry, budget=left)
+        found = work.search(planner, vessel, own[: t_from + 1], strict=True, follow=own, after=entry, budget=left)
         if found is not None:
             return found
     return None
 
 
-def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
+def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel, work: Work) -> tuple[Path, int] | None:
     """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else the
     shortest safe plan (the rules left out of the search, its breaches counted)."""
-    found = planner.plan(vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
-    return found or planner.plan(vessel, (vessel.start,), strict=False, rules=False)
+    found = work.search(planner, vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
+    return found or work.search(planner, vessel, (vessel.start,), strict=False, rules=False)
 
 
-def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str, Path] | None:
+def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work | None = None) -> dict[str, Path] | None:
     """Every vessel from her start, one after another, each around those planned before her (with
-    the budgets of :func:`_replan`)."""
+    the budgets of :func:`_replan`, and within ``work``)."""
+    work = work or Work()
     headings = {v.id: v.heading for v in scenario.vessels}
     order = sorted(vessels)
     tried: set[tuple[str, ...]] = set()
@@ -300,8 +344,10 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel]) -> dict[str,
         failed = None
         for vid in order:
             planner = SpaceTimePlanner(scenario.grid, index, headings, scenario.at_goal, exclude=vid)
-            found = planner.plan(vessels[vid], (vessels[vid].start,), strict=True, budget=STRICT_BUDGET)
-            found = found or _fewest_breaches(planner, vessels[vid])
+            found = work.search(planner, vessels[vid], (vessels[vid].start,), strict=True, budget=STRICT_BUDGET)
+            found = found or _fewest_breaches(planner, vessels[vid], work)
+            if work.out and found is None:
+                return None
             if found is None:
                 failed = vid
                 break

@@ -50,6 +50,7 @@ def solve(
     method: str = "comcore",
     path_finder: PathFinder | None = None,
     max_iterations: int | None = None,
+    max_expansions: int | None = None,
 ) -> Solution:
     """Plan the fleet of ``scenario``: phase 1, then the solution list.
 
@@ -58,21 +59,33 @@ def solve(
     answers ``unresolved`` where SPEC §3's gaps stop it. Raises
     :class:`~comcore.errors.NoPathError` when a vessel's goal cannot be reached.
 
+    ``max_expansions`` bounds the work of the whole solution list: the expansions of all its
+    space-time searches together (``None``, the default: each search has its own bounds only).
+    Past it the plan is returned ``unresolved``, naming the earliest problem left and the limit.
+    It is counted in expansions, not seconds, so a limited solve stays deterministic; about
+    100 000 expansions a second on this kind of machine (docs/bench.md).
+
     Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`).
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     with collector_paused():
-        return _solve(scenario, method, path_finder, max_iterations)
+        return _solve(scenario, method, path_finder, max_iterations, max_expansions)
 
 
-def _solve(scenario: Scenario, method: str, path_finder: PathFinder | None, max_iterations: int | None) -> Solution:
+def _solve(
+    scenario: Scenario,
+    method: str,
+    path_finder: PathFinder | None,
+    max_iterations: int | None,
+    max_expansions: int | None = None,
+) -> Solution:
     t0 = time.perf_counter()
     initial = plan_all(scenario.grid, scenario.vessels, path_finder)
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
     if method == "comcore":
-        out = repair(scenario, initial, bound)
+        out = repair(scenario, initial, bound, max_expansions)
         t2 = time.perf_counter()
         return _finish(
             scenario,
