@@ -267,3 +267,20 @@ def test_a_dask_worker_killed_mid_run_has_its_chunks_redone(tmp_path):
         cluster.close()
     assert main(["campaign", str(spec), "-o", str(tmp_path / "ref"), "--executor", "serial"]) == 0
     assert rows(out) == rows(tmp_path / "ref")
+
+
+def test_a_campaign_can_bound_each_scenes_search_work(tmp_path):
+    """With ``max_expansions`` a scene that needs more is recorded unresolved with the reason, and
+    the other rows are those of the unbounded campaign."""
+    spec = {**SPEC, "families": SPEC["families"][:1], "steps": ["solve"], "max_expansions": 30}
+    assert main(["campaign", str(write_spec(tmp_path, spec)), "-o", str(tmp_path / "cut"), "--executor", "serial"]) == 0
+    free = {**spec}
+    del free["max_expansions"]
+    assert main(["campaign", str(write_spec(tmp_path, free, "free.yaml")), "-o", str(tmp_path / "free")]) == 0
+    cut, whole = rows(tmp_path / "cut"), rows(tmp_path / "free")
+    stopped = [r for r in cut if r["status"] == "unresolved"]
+    assert stopped and all("search limit reached (30 expansions" in r["reason"] for r in stopped)
+    kept = [(a, b) for a, b in zip(cut, whole, strict=True) if a["status"] == "solved"]
+    assert kept and all(a == b for a, b in kept)
+    with pytest.raises(InputError, match="max_expansions"):
+        spec_from_mapping(dict(SPEC, max_expansions=0), "bad.yaml")

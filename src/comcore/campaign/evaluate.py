@@ -51,8 +51,11 @@ COLUMNS: tuple[tuple[str, str], ...] = (
 TIMING_COLUMNS = ("phase1_s", "phase2_s", "sim_s")
 
 
-def evaluate_scene(family: Family, index: int, steps: tuple[str, ...]) -> dict[str, Any]:
-    """Generate, solve, and (per ``steps``) check and simulate one scene."""
+def evaluate_scene(
+    family: Family, index: int, steps: tuple[str, ...], max_expansions: int | None = None
+) -> dict[str, Any]:
+    """Generate, solve (within ``max_expansions``, if given), and (per ``steps``) check and
+    simulate one scene."""
     from comcore.errors import NoPathError
     from comcore.planning.close_quarters import judge_plan
     from comcore.planning.solver import solve
@@ -72,7 +75,7 @@ def evaluate_scene(family: Family, index: int, steps: tuple[str, ...]) -> dict[s
         vessels=len(sc.vessels),
     )
     try:
-        sol = solve(sc)
+        sol = solve(sc, max_expansions=max_expansions)
     except NoPathError as exc:
         row.update(status="no-path", reason=str(exc))
         return row
@@ -116,4 +119,4 @@ def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> l
     """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping)."""
     spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
     fam = spec.family(family)
-    return [evaluate_scene(fam, k, spec.steps) for k in range(start, stop)]
+    return [evaluate_scene(fam, k, spec.steps, spec.max_expansions) for k in range(start, stop)]

@@ -13,7 +13,12 @@ families:
     seed: 1
 steps: [solve, check]               # and optionally simulate
 chunk_size: 100                     # scenes per task (default 200)
+max_expansions: 2000000             # optional: bound on each scene's search work (see solve)
 ```
+
+A scene whose solve reaches ``max_expansions`` is recorded ``unresolved`` with the reason, so one
+pathological scene cannot stall a campaign; the bound is counted, not timed, so the rows are
+the same on every machine.
 
 A scene is generated from its family's seed and its index alone, so a campaign is
 reproducible from its spec.
@@ -86,6 +91,7 @@ class CampaignSpec:
     families: tuple[Family, ...]
     steps: tuple[str, ...]
     chunk_size: int
+    max_expansions: int | None = None
 
     def chunks(self) -> list[tuple[str, int, int]]:
         """``(family, start, stop)`` of every chunk, in a fixed order."""
@@ -128,7 +134,7 @@ def _int(src: str, value: Any, field: str, low: int, high: int) -> int:
 
 
 def spec_from_mapping(data: Any, src: str, *, default_name: str = "campaign") -> CampaignSpec:
-    top = _keys(src, data, None, {"name", "families", "steps", "chunk_size"})
+    top = _keys(src, data, None, {"name", "families", "steps", "chunk_size", "max_expansions"})
     name = top.get("name", default_name)
     if not isinstance(name, str) or not name.strip():
         raise _fail(src, "name", "must be a non-empty string")
@@ -143,7 +149,9 @@ def spec_from_mapping(data: Any, src: str, *, default_name: str = "campaign") ->
         raise _fail(src, "steps", f"must be a list of {', '.join(STEPS)}, not {steps!r}")
     chunk = _int(src, top.get("chunk_size", 200), "chunk_size", 1, 100_000)
     ordered = tuple(s for s in STEPS if s in steps or s == "solve")
-    return CampaignSpec(name, families, ordered, chunk)
+    work = top.get("max_expansions")
+    work = None if work is None else _int(src, work, "max_expansions", 1, 10**12)
+    return CampaignSpec(name, families, ordered, chunk, work)
 
 
 def _family(src: str, raw: Any, field: str) -> Family:

@@ -66,7 +66,9 @@ class Outcome:
 class Work:
     """The space-time search expansions a solve may still spend: ``limit`` in all (``None``: no
     limit). Counted in expansions, not seconds, so that a limited solve is as deterministic as
-    an unlimited one."""
+    an unlimited one. Once it is spent no choice is made any more (a search may have been cut
+    short), so a solve that reaches the limit is unresolved, and one that does not is exactly
+    the unlimited solve."""
 
     def __init__(self, limit: int | None = None) -> None:
         self.limit = limit
@@ -271,8 +273,8 @@ def _replan_one(
                 break  # the give-way vessel managed alone: the stand-on keeps her course
         if best is not None:
             break
-    if best is None:
-        return None
+    if best is None or work.out:
+        return None  # (with the work spent, a search may have been cut short: the choice is not made)
     _, vid, new_path, breaches = best
     manoeuvre = _manoeuvre_name(situation, vid, paths[vid], new_path, breaches)
     encounter = _encounter(problem, situation, manoeuvre, paths, {vid: new_path}, departure=breaches > 0)
