@@ -20,6 +20,7 @@ that step's vertex conflict comes before every breach from it on.
 
 from __future__ import annotations
 
+from bisect import bisect_left
 from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
@@ -124,7 +125,15 @@ class ProblemWatch:
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
             window = range(min(last, last_step) + 1)
-            steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
+            # The others as they are: up to where her plan changes, the steps the watch has already.
+            first = min(tracks[v].agrees_until(tr) if v in tracks else 0, window.stop)
+            steps: dict[str, list[int]] = {}
+            for w in self.partners.get(v, ()):
+                if w not in changed:
+                    known = self.steps[(v, w) if v < w else (w, v)]
+                    if known[0] < first:
+                        steps[w] = known[: bisect_left(known, first)]
+            _in_range_steps_of(index, v, tr, range(first, window.stop), steps, skip=changed)
             for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
                 if c is None:
