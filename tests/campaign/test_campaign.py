@@ -282,5 +282,10 @@ def test_a_campaign_can_bound_each_scenes_search_work(tmp_path):
     assert stopped and all("search limit reached (30 expansions" in r["reason"] for r in stopped)
     kept = [(a, b) for a, b in zip(cut, whole, strict=True) if a["status"] == "solved"]
     assert kept and all(a == b for a, b in kept)
+    assert main(["campaign", "report", str(tmp_path / "cut")]) == 0
+    text = (tmp_path / "cut" / "report.md").read_text()
+    assert f"{len(stopped)} of the unresolved scenes stopped at the search limit (`max_expansions: 30`)" in text
+    assert main(["campaign", "report", str(tmp_path / "free")]) == 0
+    assert "search limit" not in (tmp_path / "free" / "report.md").read_text()
     with pytest.raises(InputError, match="max_expansions"):
         spec_from_mapping(dict(SPEC, max_expansions=0), "bad.yaml")

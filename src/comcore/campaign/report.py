@@ -12,6 +12,7 @@ from typing import Any
 from comcore.campaign.store import ResultStore
 from comcore.errors import InputError
 from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+from comcore.planning.repair import SEARCH_LIMIT
 
 __all__ = ["wilson", "write_report"]
 
@@ -84,6 +85,13 @@ def write_report(root: str | Path) -> Path:
             f"{median([r['steps_added'] or 0 for r in solved]) if solved else '—'} | "
             f"{f'{min(sims):.2f} m' if sims else '—'} |"
         )
+    stopped = [r for r in rows if r["status"] == "unresolved" and (r["reason"] or "").startswith(SEARCH_LIMIT)]
+    if stopped:
+        lines += [
+            "",
+            f"{len(stopped)} of the unresolved scenes stopped at the search limit "
+            f"(`max_expansions: {spec.max_expansions}`): unsolved within the bound, not shown unsolvable.",
+        ]
     lines += [
         "",
         "![solve rate and compliance against fleet size](solve-rate.png)",

@@ -44,7 +44,7 @@ from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
 from comcore.planning.watch import ProblemWatch, judge_pair
 
-__all__ = ["Outcome", "repair"]
+__all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
 _LOOKBACK = (2, 4, 8)  # steps before the encounter from which a replan may start
 #: Expansions one replan may spend on keeping every rule (all its starts together), then on the
@@ -155,9 +155,13 @@ def repair(
     return Outcome(paths, nodes, encounters, [], departures)
 
 
+#: How the reason of a solve stopped by its ``max_expansions`` begins.
+SEARCH_LIMIT = "search limit reached"
+
+
 def _spent(work: Work) -> str:
     n = work.limit
-    return f"search limit reached ({n} expansion{'' if n == 1 else 's'} in all): the plan is left as it stands"
+    return f"{SEARCH_LIMIT} ({n} expansion{'' if n == 1 else 's'} in all): the plan is left as it stands"
 
 
 def _shared_goal(scenario: Scenario, paths: Mapping[str, Path]) -> Unresolved | None:
