@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
 from comcore.model.geometry import Cell
@@ -78,7 +79,9 @@ class Work:
     def out(self) -> bool:
         return self.limit is not None and self.spent >= self.limit
 
-    def search(self, planner: SpaceTimePlanner, vessel: Vessel, prefix: Path, *, budget: int | None = None, **kw):  # type: ignore[no-untyped-def]
+    def search(
+        self, planner: SpaceTimePlanner, vessel: Vessel, prefix: Path, *, budget: int | None = None, **kw: Any
+    ) -> tuple[Path, int] | None:
         """``planner.plan`` within what is left (and ``budget``), the expansions counted."""
         if self.limit is not None:
             left = max(0, self.limit - self.spent)
