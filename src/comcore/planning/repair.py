@@ -226,10 +226,10 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, inde
         outcome = r if isinstance(r, Resolution) else None
     if outcome is None:
         return None
-    trial = dict(paths)
+    trial: dict[str, Path] = {}
     for s in outcome.splices:
-        trial[s.vessel] = s.apply(trial[s.vessel])
-    changed = {v: Track(trial[v], index.headings.get(v), scenario.at_goal) for v in {s.vessel for s in outcome.splices}}
+        trial[s.vessel] = s.apply(trial.get(s.vessel, paths[s.vessel]))
+    changed = {v: Track(p, index.headings.get(v), scenario.at_goal) for v, p in trial.items()}
     # Judged before it is entered: most manoeuvres of a crowd are refused, and entering one and
     # taking it out again costs two updates of the index and of the watch.
     after = watch.earliest_if(changed, certified, problem.key[0])
