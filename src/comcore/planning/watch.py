@@ -142,9 +142,7 @@ class ProblemWatch:
                     d = changed[w].cell(t)
                     if d is not None and abs(c[0] - d[0]) <= CQ_RANGE and abs(c[1] - d[1]) <= CQ_RANGE:
                         steps.setdefault(w, []).append(t)
-            for w in steps:
-                steps[w].sort()
-            for w, ts in steps.items():
+            for w, ts in steps.items():  # (each in step order: the known before `first`, the scanned after)
                 if v in certified and w in certified:
                     continue
                 a, b = (v, w) if v < w else (w, v)
