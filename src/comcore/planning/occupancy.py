@@ -147,16 +147,11 @@ class FleetIndex:
 
     def _entries(self, vid: str, track: Track, steps: range, *, add: bool) -> None:
         occ, zones = self.occ, self.zones
-        path, end, stay = track.path, track.end, track.stay
-        if not stay and steps.stop > end + 1:
+        path, end = track.path, track.end
+        if not track.stay and steps.stop > end + 1:
             steps = range(steps.start, end + 1)  # she has left the area after her last step
         for t in steps:  # Track.cell, inline: the first build enters every vessel-step
-            if t <= end:
-                c = path[t]
-            elif stay:
-                c = path[end]
-            else:
-                continue  # left the area
+            c = path[t] if t <= end else path[end]  # (past her end only under stay: moored on her goal)
             zone = (c[0] >> _ZONE, c[1] >> _ZONE)
             if add:
                 occ[t].setdefault(c, []).append(vid)
