@@ -5,6 +5,7 @@ import csv
 import pytest
 
 from comcore.bench import run as bench_run
+from comcore.bench import timing
 from comcore.bench.movingai import data_path, movingai_scenario, read_map, read_scen
 from comcore.bench.peers import run_peer
 from comcore.model import AtGoal
@@ -129,13 +130,13 @@ def test_timings_are_the_best_of_a_few_runs(monkeypatch, durations, runs, best):
         calls.append(1)
         return len(calls)
 
-    monkeypatch.setattr(bench_run, "_clock", perf_counter)
-    took, out = bench_run.best_of(run)
+    monkeypatch.setattr(timing, "_clock", perf_counter)
+    took, out = timing.best_of(run)
     assert len(calls) == runs and took == pytest.approx(best)
     assert durations[out - 1] == pytest.approx(best)  # the result of the best run is kept
 
 
 def test_a_failed_run_is_not_repeated_nor_kept(monkeypatch):
     results = iter([None, "plan", "plan"])
-    took, out = bench_run.best_of(lambda: next(results), ok=lambda r: r is not None)
+    took, out = timing.best_of(lambda: next(results), ok=lambda r: r is not None)
     assert out is None  # the first run failed: reported as it is, not retried into a success

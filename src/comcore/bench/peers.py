@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from comcore.bench.timing import best_of
 from comcore.model.scenario import Scenario
 from comcore.planning.validate import validate_plan
 
@@ -22,8 +23,6 @@ PEERS = ("lacam", "pibt", "cbs", "wcbs")
 def run_peer(name: str, scenario: Scenario, time_limit: float) -> dict[str, Any]:
     from pymapf.core.grid import GridMap
     from pymapf.core.solver import Agent, MAPFProblem, get_solver
-
-    from comcore.bench.run import best_of  # (run imports this module: not at the top)
 
     g = scenario.grid
     H = g.height

@@ -17,7 +17,7 @@ Suites:
 - **paper** — the paper's 7 × 7 scenes shipped with comcore.
 
 Every solve — comcore's and the peers' alike — is repeated and the best run kept
-(:func:`best_of`): under half a second up to 20 times (a second in all), else up to 3 times
+(:func:`~comcore.bench.timing.best_of`): under half a second up to 20 times (a second in all), else up to 3 times
 while that fits in 15 s. The first run in a fresh process is cold, and on this shared
 machine one timing is off by ±20 %. ``bench.md`` opens with the
 issue's targets, each worked out from the rows of the same run.
@@ -33,17 +33,15 @@ from __future__ import annotations
 import csv
 import io
 import multiprocessing as mp
-import time
 import tracemalloc
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
+from comcore.bench.timing import best_of
 from comcore.io.atomic import write_bytes_atomic, write_text_atomic
 from comcore.model.scenario import AtGoal, Scenario
-
-T = TypeVar("T")
 
 __all__ = ["Instance", "instances", "run_bench"]
 
@@ -197,35 +195,6 @@ def _ours(inst: Instance, queue: Any) -> None:
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         queue.put(row)
-
-
-_clock = time.perf_counter
-#: A run under this many seconds is repeated up to 20 times, within a second in all ...
-SHORT_S = 0.5
-#: ... and any run up to 3 times while the runs so far and one more fit in this many seconds.
-REPEATS_WITHIN_S = 15.0
-
-
-def best_of(run: Callable[[], T], *, ok: Callable[[T], bool] = lambda _: True) -> tuple[float, T]:
-    """The best wall time of ``run()`` and its result, over a few runs: the first run in a fresh
-    process is cold, and on a shared machine a single timing is off by ±20 %. Short runs are
-    repeated up to 20 times (a second in all), longer ones up to 3 times within
-    :data:`REPEATS_WITHIN_S`; a run whose result is not ``ok`` (a peer that failed) is not
-    repeated. comcore and the peers are timed by this same rule."""
-    t0 = _clock()
-    out = run()
-    best = spent = _clock() - t0
-    runs = 1
-    while (
-        ok(out) and runs < 20 and ((best < SHORT_S and spent < 1.0) or (runs < 3 and spent + best <= REPEATS_WITHIN_S))
-    ):
-        t0 = _clock()
-        again = run()
-        took = _clock() - t0
-        spent, runs = spent + took, runs + 1
-        if took < best and ok(again):
-            best, out = took, again
-    return best, out
 
 
 def _peer(name: str, inst: Instance, limit: float, queue: Any) -> None:
