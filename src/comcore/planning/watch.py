@@ -67,7 +67,7 @@ class ProblemWatch:
             self.partners[w].discard(vid)
             steps = self.steps.pop(pair, None)
             if first and steps and steps[0] < first:
-                kept[w] = [t for t in steps if t < first]
+                kept[w] = steps[: bisect_left(steps, first)]  # (steps ascend)
             self.best.pop(pair, None)
             self._version[pair] = self._version.get(pair, 0) + 1
         self.partners[vid] = set()
