@@ -42,6 +42,7 @@ class FleetIndex:
         self.zones: list[dict[Cell, list[tuple[str, Cell]]]] = [{}]  # per step: zone -> (vessel, cell)
         self.visits: dict[Cell, dict[str, float]] = {}
         self.version = 0  # counts the changes, so that answers remembered elsewhere can be dropped
+        self.dirty: set[str] = set()  # the vessels changed since a mirror (fleet_arrays) last read them
         self._built = False  # the per-step tables are built on the first query, then kept up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
         self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)
@@ -57,6 +58,7 @@ class FleetIndex:
     # -- updates ----------------------------------------------------------------------------
     def set(self, vid: str, path: Path) -> None:
         """Add ``vid``'s plan, or replace it."""
+        self.dirty.add(vid)
         if vid in self._tabled:
             self._replace(vid, path)
             return
@@ -118,6 +120,7 @@ class FleetIndex:
 
     def remove(self, vid: str) -> None:
         self.version += 1
+        self.dirty.add(vid)
         track = self.tracks.pop(vid)
         del self.ends[vid]
         if vid not in self._tabled:

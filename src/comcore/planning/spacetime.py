@@ -34,9 +34,13 @@ the state space is finite. ``max_expansions`` bounds the work further.
 
 from __future__ import annotations
 
+import importlib.util
+import os
 from collections.abc import Mapping
 from heapq import heappop, heappush
 from weakref import WeakKeyDictionary
+
+import numpy as np
 
 from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
@@ -64,6 +68,11 @@ _WATER: WeakKeyDictionary[FleetIndex, dict[Cell, tuple[Cell | None, ...]]] = Wea
 _OPTIONS = tuple(m + (_HOLD,) for m in _MOVES)  # the moves from each course, then the hold
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
+
+#: Whether searches run compiled — the same search, move for move (:mod:`.search_kernel`): numba
+#: installed (the ``fast`` extra; imported on the first search, not with comcore) and the
+#: environment variable ``COMCORE_PURE_PYTHON`` not set to 1.
+COMPILED = importlib.util.find_spec("numba") is not None and os.environ.get("COMCORE_PURE_PYTHON", "") != "1"
 
 
 class SpaceTimePlanner:
@@ -147,6 +156,9 @@ class SpaceTimePlanner:
         # Under `stay` the goal is taken only after the last visit of another vessel: the
         # heuristic counts that wait too (consistent: it falls by at most one a step).
         t_min = self.index.last_visit(goal, self.exclude) + 1 if self.stay else 0
+        limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
+        if COMPILED:
+            return self._compiled(vessel, prefix, course, start_eps, strict, follow, after, limit, rules)
         tx, ty = goal
         # node: (cell, course, t, penalty, parent index)
         nodes: list[tuple[Cell, int, int, int, int]] = [
@@ -162,7 +174,6 @@ class SpaceTimePlanner:
         water_around = _WATER.setdefault(index, {})
         occ_tables, horizon, tracks = index.occ, index.horizon, index.tracks
         expansions = 0
-        limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
         resume: dict[Cell, list[int]] = {}
         if follow is not None:
             for k in range(max(after, t0) + 1, len(follow) - 1):
@@ -245,6 +256,60 @@ class SpaceTimePlanner:
                 heappush(heap, (g + w * hh, -g, len(nodes) - 1))
         self.expansions += expansions
         return None
+
+    def _compiled(
+        self,
+        vessel: Vessel,
+        prefix: Path,
+        course: Heading | None,
+        start_eps: Episodes,
+        strict: bool,
+        follow: Path | None,
+        after: int,
+        limit: int,
+        rules: bool,
+    ) -> tuple[Path, int] | None:
+        """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search`."""
+        from comcore.planning import search_kernel  # (numba: imported on the first search)
+        from comcore.planning.fleet_arrays import arrays_of
+
+        fleet = arrays_of(self.index, self.grid)
+        rank = fleet.rank
+        t0 = len(prefix) - 1
+        (sx, sy), course0 = prefix[-1], _FREE if course is None else int(course)
+        eps = np.array([(rank[k], c, a, b) for k, c, a, b in start_eps], np.int32).reshape(-1, 4)
+        fx = np.array([c[0] for c in follow] if follow is not None else [], np.int64)
+        fy = np.array([c[1] for c in follow] if follow is not None else [], np.int64)
+        last_visit = float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0
+        found, cells, k, npen, more, expansions = search_kernel.search(
+            fleet.kernel_args(),
+            fleet.kernel_sizes(),
+            fleet.water,
+            self.stay,
+            rank[self.exclude] if self.exclude is not None else -1,
+            self.t_static,
+            (sx, sy, course0, t0),
+            vessel.goal,
+            eps,
+            last_visit,
+            strict,
+            rules,
+            fx,
+            fy,
+            after,
+            limit,
+            TAIL_CHECKS,
+            PENALTY,
+            WEIGHT,
+        )
+        self.expansions += expansions
+        if not found:
+            return None
+        path = prefix + tuple(map(tuple, cells.tolist()))
+        if found == search_kernel.FOUND_RESUME:
+            assert follow is not None
+            return path + follow[k + 1 :], npen // PENALTY + more
+        return path, (npen // PENALTY if rules else self._breaches(path, t0, course0, start_eps))
 
     def _tail_clear(
         self, eps: Episodes, cell: Cell, h: int, t: int, tail: Path, goal: Cell, strict: bool

@@ -1,0 +1,150 @@
+"""The fleet index as flat arrays, for the compiled space-time search (:mod:`.search_kernel`).
+
+A mirror of a :class:`~comcore.planning.occupancy.FleetIndex`, kept in step with it: per
+vessel (by rank, the ids sorted, so the order of the scenario file does not matter) her
+cells and courses step by step and her last step; per step and 4 × 4-cell zone, a linked
+list of the vessels in the zone at that step (one entry per vessel and step, as in the
+index: under ``stay`` a vessel moored on her goal has entries up to the index's horizon,
+under ``leave`` none after her last step). The index notes which vessels changed
+(``FleetIndex.dirty``); :meth:`FleetArrays.sync` re-enters only those, and rebuilds
+everything only when the horizon outgrows the arrays (rare: the slack is half again).
+
+Only built when numba is installed (the ``fast`` extra); see :mod:`.search_kernel`.
+"""
+
+from __future__ import annotations
+
+from weakref import WeakKeyDictionary
+
+import numpy as np
+from numba import njit
+
+from comcore.model.grid import Grid
+from comcore.planning.occupancy import FleetIndex
+
+__all__ = ["FleetArrays", "arrays_of"]
+
+ZONE = 2  # zones of 2**ZONE cells a side, as the index's
+_MIRRORS: WeakKeyDictionary[FleetIndex, FleetArrays] = WeakKeyDictionary()
+
+
+def arrays_of(index: FleetIndex, grid: Grid) -> FleetArrays:
+    """The index's mirror (made on first use, dropped with the index), in step with it."""
+    mirror = _MIRRORS.get(index)
+    if mirror is None or mirror.grid is not grid:
+        mirror = _MIRRORS[index] = FleetArrays(index, grid)
+    mirror.sync()
+    return mirror
+
+
+class FleetArrays:
+    """Flat arrays of the plans in a :class:`FleetIndex` (see the module docstring)."""
+
+    def __init__(self, index: FleetIndex, grid: Grid) -> None:
+        self.index, self.grid = index, grid
+        self.width, self.height = width, height = grid.width, grid.height
+        self.water = np.ones((width, height), np.bool_)  # [x, y]
+        for x, y in grid.obstacles:
+            if 0 <= x < width and 0 <= y < height:
+                self.water[x, y] = False
+        self.zones_x = ((width - 1) >> ZONE) + 1
+        self.zones = self.zones_x * (((height - 1) >> ZONE) + 1)
+        self.ids = sorted(set(index.headings) | set(index.tracks))
+        self.rank = {v: i for i, v in enumerate(self.ids)}
+        self.stay = index.stay
+        self._build()
+
+    def _build(self) -> None:
+        index = self.index
+        index.dirty.clear()
+        n = len(self.ids)
+        longest = max((len(tr.path) for tr in index.tracks.values()), default=1)
+        self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
+        self.xs = np.zeros((n, cap), np.int32)
+        self.ys = np.zeros((n, cap), np.int32)
+        self.courses = np.full((n, cap), -1, np.int8)
+        self.ends = np.full(n, -1, np.int32)
+        self.next = np.full(n * cap, -1, np.int32)
+        self.head = np.full(cap * self.zones, -1, np.int32)
+        self.horizon = index.horizon
+        if index._built:
+            for vid in sorted(index.tracks):
+                self._enter(vid)
+        else:
+            self.horizon = -1  # the index has no tables yet: entered on the first sync after they are
+
+    def sync(self) -> None:
+        """Bring the arrays in step with the index: re-enter the vessels it changed."""
+        index = self.index
+        index.ensure_tables()
+        if self.horizon < 0 or index.horizon + 1 > self.cap:
+            self._build()
+            return
+        dirty = sorted(index.dirty)
+        if any(v not in self.rank for v in dirty):  # a vessel the index did not know when made
+            self.__init__(index, self.grid)  # type: ignore[misc]
+            return
+        index.dirty.clear()
+        for vid in dirty:
+            r = self.rank[vid]
+            if self.ends[r] >= 0:
+                _link_steps(self._arrays(), r, 0, self._last_step(r, self.horizon), False)
+                self.ends[r] = -1
+        if index.horizon > self.horizon:
+            old, self.horizon = self.horizon, index.horizon
+            if self.stay:  # the moored vessels' entries for the new steps
+                for r in range(len(self.ids)):
+                    if self.ends[r] >= 0:
+                        _link_steps(self._arrays(), r, old + 1, self.horizon, True)
+        for vid in dirty:
+            if vid in index.tracks:
+                self._enter(vid)
+
+    def _enter(self, vid: str) -> None:
+        track, r = self.index.tracks[vid], self.rank[vid]
+        cells = np.asarray(track.path, np.int32).reshape(-1, 2)
+        if cells.min() < 0 or cells[:, 0].max() >= self.width or cells[:, 1].max() >= self.height:
+            raise ValueError(f"{vid}'s plan leaves the {self.width} x {self.height} grid")
+        end = len(cells) - 1
+        self.xs[r, : end + 1] = cells[:, 0]
+        self.ys[r, : end + 1] = cells[:, 1]
+        self.courses[r, : end + 1] = [-1 if c is None else int(c) for c in track.courses]
+        self.ends[r] = end
+        _link_steps(self._arrays(), r, 0, self._last_step(r, self.horizon), True)
+
+    def _last_step(self, r: int, horizon: int) -> int:
+        return horizon if self.stay else min(int(self.ends[r]), horizon)
+
+    def _arrays(self) -> tuple:  # type: ignore[type-arg]
+        return (self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap)
+
+    def kernel_args(self) -> tuple:  # type: ignore[type-arg]
+        """What the compiled search reads, in its order."""
+        return (self.xs, self.ys, self.courses, self.ends, self.next, self.head)
+
+    def kernel_sizes(self) -> tuple[int, int, int, int]:
+        return (self.zones, self.zones_x, self.cap, self.horizon)
+
+
+@njit(cache=True)
+def _link_steps(arrays, r, first, last, add):  # type: ignore[no-untyped-def]
+    """Enter (or take out) vessel ``r``'s entries for steps ``first..last``."""
+    xs, ys, ends, nxt, head, zones, zones_x, cap = arrays
+    end = ends[r]
+    for t in range(first, last + 1):
+        s = t if t <= end else end
+        x, y = xs[r, s], ys[r, s]
+        z = t * zones + (y >> ZONE) * zones_x + (x >> ZONE)
+        e = r * cap + t
+        if add:
+            nxt[e] = head[z]
+            head[z] = e
+        else:
+            p = head[z]
+            if p == e:
+                head[z] = nxt[e]
+            else:
+                while nxt[p] != e:
+                    p = nxt[p]
+                nxt[p] = nxt[e]
+            nxt[e] = -1

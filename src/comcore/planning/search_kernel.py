@@ -1,0 +1,425 @@
+"""The space-time search of :mod:`.spacetime`, compiled (numba): the same search, move for move.
+
+:meth:`SpaceTimePlanner.plan <comcore.planning.spacetime.SpaceTimePlanner.plan>` prepares a
+search (the prefix, its course and open episodes, the goal's last visit) and runs this
+kernel when numba is installed (the ``fast`` extra), else its own loop. The two are one
+algorithm written twice: the same states (cell, course, step, open episodes), the same
+order (``g + WEIGHT × h``, the deeper first, then the order of creation), the same lazy
+judging of strict moves, the same resuming of the old plan, the same budget counted in the
+same expansions — so the plans are identical, which ``tests/planning/test_search_kernel.py``
+holds on random traffic against the Python loop. Python reads the fleet from
+:class:`~comcore.planning.fleet_arrays.FleetArrays`; episodes are 4 integers (the other
+vessel's rank, the code, the two entry courses) in a pool, and the closed set hashes them
+and compares them in full (no collision can merge two states).
+
+The close-quarters step rule here is :func:`~comcore.planning.close_quarters.step_violations`,
+counted; the same tests hold the two equal on every case of the small grid.
+"""
+
+from __future__ import annotations
+
+import heapq
+
+import numpy as np
+from numba import njit
+from numba.core import types
+from numba.typed import Dict
+
+from comcore.planning.fleet_arrays import ZONE
+
+__all__ = ["search", "violations"]
+
+_HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
+_FREE, _HOLD = 4, 5
+_DX = (0, 1, 0, -1)  # DELTAS: N, E, S, W
+_DY = (1, 0, -1, 0)
+_CODE_OF_TURN = (3, 2, 0, 1)  # close_quarters.CODE_OF_TURN
+_CQ = 2  # close_quarters.CQ_RANGE
+FOUND_GOAL, FOUND_RESUME = 1, 2
+
+
+@njit(cache=True, inline="always")
+def violations(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # type: ignore[no-untyped-def]
+    """The number of breaches :func:`step_violations` returns (``first``: the episode's entry step)."""
+    if code == _HEAD_ON:
+        ux, uy = _DX[ha0], _DY[ha0]
+        dx, dy = bx - ax, by - ay
+        s, c = dx * ux + dy * uy, dy * ux - dx * uy
+        if first:
+            return 1 if s == 0 and c <= 0 else 0
+        px, py = bpx - apx, bpy - apy
+        sp, cp = px * ux + py * uy, py * ux - px * uy
+        return 1 if sp > 0 and s <= 0 and (c <= 0 or (s < 0 and cp <= 0)) else 0
+    if code == _A_GIVES_WAY or code == _B_GIVES_WAY:
+        if code == _A_GIVES_WAY:
+            gx, gy, sx, sy, spx, spy, hs0 = ax, ay, bx, by, bpx, bpy, hb0
+        else:
+            gx, gy, sx, sy, spx, spy, hs0 = bx, by, ax, ay, apx, apy, ha0
+        ux, uy = _DX[hs0], _DY[hs0]
+        dx, dy = gx - sx, gy - sy
+        n = 1 if dx * uy - dy * ux == 0 and dx * ux + dy * uy > 0 else 0
+        if not first and (sx - spx != ux or sy - spy != uy):
+            n += 1
+        return n
+    return 0
+
+
+@njit(cache=True, inline="always")
+def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
+    """Vessel ``r``'s cell at step ``t`` (Track.cell), ``(-1, -1)`` once she has left."""
+    end = ends[r]
+    if t <= end:
+        return xs[r, t], ys[r, t]
+    if stay:
+        return xs[r, end], ys[r, end]
+    return -1, -1
+
+
+@njit(cache=True)
+def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
+    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
+    xs, ys, courses, ends, nxt, head = fleet
+    zones, zones_x, cap, horizon = sizes
+    tt = t if t < horizon else horizon
+    e = head[tt * zones + (y >> ZONE) * zones_x + (x >> ZONE)]
+    while e >= 0:
+        r = e // cap
+        if r != me:
+            cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
+            if cx == x and cy == y:
+                return True
+        e = nxt[e]
+    return False
+
+
+@njit(cache=True)
+def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyped-def]
+    """Whether a vessel other than ``me`` moves from ``(nx, ny)`` to ``(x, y)`` between ``t`` and ``t + 1``."""
+    xs, ys, courses, ends, nxt, head = fleet
+    zones, zones_x, cap, horizon = sizes
+    tt = t if t < horizon else horizon
+    e = head[tt * zones + (ny >> ZONE) * zones_x + (nx >> ZONE)]
+    while e >= 0:
+        r = e // cap
+        if r != me:
+            cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
+            if cx == nx and cy == ny:
+                ax, ay = _cell_at(xs, ys, ends, stay, r, t + 1)
+                if ax == x and ay == y:
+                    return True
+        e = nxt[e]
+    return False
+
+
+@njit(cache=True)
+def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
+    """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out``, in rank order; how many."""
+    xs, ys, courses, ends, nxt, head = fleet
+    zones, zones_x, cap, horizon = sizes
+    tt = t if t < horizon else horizon
+    n = 0
+    zones_y = zones // zones_x
+    for zy in range(max(0, (y - _CQ) >> ZONE), min(zones_y - 1, (y + _CQ) >> ZONE) + 1):
+        for zx in range(max(0, (x - _CQ) >> ZONE), min(zones_x - 1, (x + _CQ) >> ZONE) + 1):
+            e = head[tt * zones + zy * zones_x + zx]
+            while e >= 0:
+                r = e // cap
+                if r != me:
+                    cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
+                    if -_CQ <= cx - x <= _CQ and -_CQ <= cy - y <= _CQ:
+                        if n == out.shape[0]:
+                            return -1  # (more than the buffer: the caller grows it)
+                        out[n] = r
+                        n += 1
+                e = nxt[e]
+    for i in range(1, n):  # insertion sort: a handful
+        v = out[i]
+        j = i - 1
+        while j >= 0 and out[j] > v:
+            out[j + 1] = out[j]
+            j -= 1
+        out[j + 1] = v
+    return n
+
+
+@njit(cache=True)
+def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # type: ignore[no-untyped-def]
+    """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
+    step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]``. Returns
+    ``(pool, how many, breaches)`` (the pool grown if need be)."""
+    xs, ys, courses, ends, nxt, head = fleet
+    m = _near(fleet, sizes, stay, me, nx, ny, t, near)
+    while m < 0:
+        near = np.empty(near.shape[0] * 2, np.int32)
+        m = _near(fleet, sizes, stay, me, nx, ny, t, near)
+    if m == 0:
+        return pool, near, 0, 0
+    if top + m > pool.shape[0]:
+        grown = np.empty((max(pool.shape[0] * 2, top + m), 4), np.int32)
+        grown[:top] = pool[:top]
+        pool = grown
+    breaches = 0
+    i = 0
+    for j in range(m):
+        k = near[j]
+        while i < n_eps and pool[e0 + i, 0] < k:
+            i += 1
+        end = ends[k]
+        under_way = 0 < end and t <= end
+        o = top + j
+        if i < n_eps and pool[e0 + i, 0] == k:
+            code, ha0, hb0 = pool[e0 + i, 1], pool[e0 + i, 2], pool[e0 + i, 3]
+            pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, code, ha0, hb0
+            if code != _NOT_JUDGED and under_way:
+                breaches += violations(
+                    code, ha0, hb0, False, nx, ny, x, y, xs[k, t], ys[k, t], xs[k, t - 1], ys[k, t - 1]
+                )
+            continue
+        hk = courses[k, t if t < end else end]
+        if hk < 0:
+            pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, _NOT_JUDGED, h, 0
+            continue
+        code = _CODE_OF_TURN[(hk - h) % 4] if under_way else _NOT_JUDGED
+        pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, code, h, hk
+        if code != _NOT_JUDGED:
+            breaches += violations(code, h, hk, True, nx, ny, 0, 0, xs[k, t], ys[k, t], 0, 0)
+    return pool, near, m, breaches
+
+
+@njit(cache=True)
+def _tail_clear(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, t, fx, fy, k0, goal_ok_after, strict, near):  # type: ignore[no-untyped-def]
+    """SpaceTimePlanner._tail_clear along ``follow[k0:]``: ``(pool, near, breaches, stop)``."""
+    total = 0
+    n = fx.shape[0]
+    for j in range(n - k0):
+        nx, ny = fx[k0 + j], fy[k0 + j]
+        if nx == x and ny == y:
+            nh = h
+        else:
+            dx, dy = nx - x, ny - y
+            nh = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+            if h != _FREE and nh != h and nh != (h + 1) % 4 and nh != (h + 3) % 4:
+                return pool, near, 0, j  # would turn back on the new course
+        if _occupied(fleet, sizes, stay, me, nx, ny, t + 1):
+            return pool, near, 0, j
+        if (nx != x or ny != y) and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
+            return pool, near, 0, j
+        pool, near, m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
+        if breaches and strict:
+            return pool, near, 0, j
+        total += breaches
+        e0, n_eps, top = top, m, top + m
+        x, y, h, t = nx, ny, nh, t + 1
+    if goal_ok_after < t:
+        return pool, near, total, -1
+    return pool, near, 0, n - k0
+
+
+@njit(cache=True)
+def _same_state(pool, nodes, m, x, y, h, tf, e0, n_key):  # type: ignore[no-untyped-def]
+    if nodes[m, 0] != x or nodes[m, 1] != y or nodes[m, 2] != h or nodes[m, 8] != tf or nodes[m, 9] != n_key:
+        return False
+    m0 = nodes[m, 6]
+    for i in range(n_key):
+        for c in range(4):
+            if pool[m0 + i, c] != pool[e0 + i, c]:
+                return False
+    return True
+
+
+@njit(cache=True)
+def search(  # type: ignore[no-untyped-def]
+    fleet,
+    sizes,
+    water,
+    stay,
+    me,
+    t_static,
+    start,
+    goal,
+    start_eps,
+    last_visit,
+    strict,
+    rules,
+    fx,
+    fy,
+    after,
+    limit,
+    tail_checks,
+    penalty,
+    weight,
+):
+    """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
+
+    Returns ``(found, cells, k, penalty, more, expansions)``: ``found`` 0 (no plan within
+    ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
+    ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
+    ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it).
+    """
+    width, height = water.shape
+    sx, sy, course0, t0 = start
+    tx, ty = goal
+    # nodes: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet), key step, key count
+    nodes = np.empty((1024, 10), np.int64)
+    pool = np.empty((max(1024, 2 * start_eps.shape[0]), 4), np.int32)
+    n_start = start_eps.shape[0]
+    pool[:n_start] = start_eps
+    top = n_start
+    near = np.empty(64, np.int32)
+    nodes[0, 0], nodes[0, 1], nodes[0, 2], nodes[0, 3], nodes[0, 4], nodes[0, 5] = sx, sy, course0, t0, 0, -1
+    nodes[0, 6], nodes[0, 7] = 0, n_start
+    count = 1
+    t_min = last_visit + 1.0 if stay else 0.0
+    h0 = float(abs(sx - tx) + abs(sy - ty))
+    if t_min - t0 > h0:
+        h0 = t_min - t0
+    heap = [(t0 + weight * h0, -t0, 0)]
+    closed = Dict.empty(key_type=types.int64, value_type=types.int64)
+    chain = np.empty(1024, np.int64)
+    # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
+    resume_at = Dict.empty(key_type=types.int64, value_type=types.int64)
+    resume_next = np.full(fx.shape[0], -1, np.int64)
+    for k in range(fx.shape[0] - 2, max(after, t0), -1):
+        key = fy[k] * width + fx[k]
+        resume_next[k] = resume_at[key] if key in resume_at else -1
+        resume_at[key] = k
+    checks = tail_checks if len(resume_at) > 0 and rules else 0
+    blocked_to = after
+    expansions = 0
+    while len(heap) > 0 and expansions < limit:
+        _, _, n = heapq.heappop(heap)
+        x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
+        if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
+            p = parent
+            pool, near, m, breaches = _step(
+                fleet, sizes, stay, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
+            )
+            if breaches:
+                continue
+            nodes[n, 6], nodes[n, 7] = top, m
+            top += m
+        e0, n_eps = nodes[n, 6], nodes[n, 7]
+        tf = t if t < t_static else t_static
+        n_key = n_eps if t < t_static else 0
+        hsh = ((x * 1_000_003 + y) * 8 + h) * 1_000_033 + tf
+        for i in range(n_key):
+            for c in range(4):
+                hsh = hsh * 1_000_037 + pool[e0 + i, c]
+        nodes[n, 8], nodes[n, 9] = tf, n_key
+        m = closed[hsh] if hsh in closed else -1
+        first_m = m
+        dup = False
+        while m >= 0:
+            if _same_state(pool, nodes, m, x, y, h, tf, e0, n_key):
+                dup = True
+                break
+            m = chain[m]
+        if dup:
+            continue
+        if n >= chain.shape[0]:
+            grown = np.empty(max(chain.shape[0] * 2, n + 1), np.int64)
+            grown[: chain.shape[0]] = chain
+            chain = grown
+        chain[n] = first_m
+        closed[hsh] = n
+        expansions += 1
+        for o in range(5):
+            if h == _FREE:
+                nh = o if o < 4 else _HOLD
+            else:
+                nh = (
+                    h if o == 0 else ((h + 1) % 4 if o == 1 else ((h + 3) % 4 if o == 2 else (_HOLD if o == 3 else -1)))
+                )
+            if nh < 0:
+                break
+            if nh == _HOLD:
+                nh, nx, ny = h, x, y
+            else:
+                nx, ny = x + _DX[nh], y + _DY[nh]
+                if nx < 0 or ny < 0 or nx >= width or ny >= height or not water[nx, ny]:
+                    continue
+            if _occupied(fleet, sizes, stay, me, nx, ny, t + 1):
+                continue
+            moved = nx != x or ny != y
+            if moved and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
+                continue
+            at_goal = nx == tx and ny == ty
+            key = ny * width + nx
+            resumable = checks > 0 and key in resume_at
+            judged, m, breaches = True, 0, 0
+            if nh == _FREE or not rules:
+                pass
+            elif not strict or at_goal or resumable:
+                pool, near, m, breaches = _step(
+                    fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near
+                )
+                if breaches and strict:
+                    continue
+            else:
+                judged = False
+            npen = pen + penalty * breaches
+            if count + 1 > nodes.shape[0]:
+                grown2 = np.empty((nodes.shape[0] * 2, 10), np.int64)
+                grown2[:count] = nodes[:count]
+                nodes = grown2
+            c = count
+            nodes[c, 0], nodes[c, 1], nodes[c, 2], nodes[c, 3], nodes[c, 4], nodes[c, 5] = nx, ny, nh, t + 1, npen, n
+            nodes[c, 6], nodes[c, 7] = top, (m if judged else -1)
+            if judged:
+                top += m
+            if at_goal and nh != _FREE and (not stay or last_visit < t + 1):
+                return FOUND_GOAL, _cells(nodes, c), -1, npen, 0, expansions
+            if resumable and nh != _FREE:
+                best = -1
+                k = resume_at[key]
+                while k >= 0:
+                    if k > blocked_to and (best < 0 or abs(t + 1 - k) < abs(t + 1 - best)):
+                        best = k  # ascending, so a tie keeps the earlier
+                    k = resume_next[k]
+                if best >= 0:
+                    checks -= 1
+                    pool, near, more, stop = _tail_clear(
+                        fleet,
+                        sizes,
+                        stay,
+                        me,
+                        pool,
+                        top,
+                        top - m,
+                        m,
+                        nx,
+                        ny,
+                        nh,
+                        t + 1,
+                        fx,
+                        fy,
+                        best + 1,
+                        last_visit if stay else -1.0,
+                        strict,
+                        near,
+                    )
+                    if stop < 0:
+                        return FOUND_RESUME, _cells(nodes, c), best, npen, more, expansions
+                    blocked_to = max(blocked_to, best + stop)
+            count += 1
+            g = t + 1 + npen
+            hh = float(abs(nx - tx) + abs(ny - ty))
+            if t_min - t - 1 > hh:
+                hh = t_min - t - 1
+            heapq.heappush(heap, (g + weight * hh, -g, c))
+    return 0, np.empty((0, 2), np.int64), -1, 0, 0, expansions
+
+
+@njit(cache=True)
+def _cells(nodes, n):  # type: ignore[no-untyped-def]
+    """The cells of the moves from the start node to node ``n``."""
+    k, m = n, 0
+    while nodes[k, 5] != -1:
+        m += 1
+        k = nodes[k, 5]
+    out = np.empty((m, 2), np.int64)
+    k = n
+    for i in range(m - 1, -1, -1):
+        out[i, 0], out[i, 1] = nodes[k, 0], nodes[k, 1]
+        k = nodes[k, 5]
+    return out

@@ -1,0 +1,170 @@
+"""The compiled search is the Python search, move for move: the same plans, breaches and expansions.
+
+Each test runs both (``spacetime.COMPILED`` switched) on the same input and compares.
+"""
+
+import itertools
+from contextlib import contextmanager
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from comcore.model import AtGoal, Grid
+from comcore.model.geometry import DELTAS
+from comcore.planning import spacetime
+from comcore.planning.astar import plan_all
+from comcore.planning.close_quarters import step_violations
+from comcore.planning.occupancy import FleetIndex
+from comcore.planning.solver import solve
+from comcore.traffic import random_scene, transit_mix, transit_scene
+
+from .strategies import walks
+
+pytest.importorskip("numba")
+from comcore.planning import search_kernel  # noqa: E402
+from comcore.planning.fleet_arrays import arrays_of  # noqa: E402
+
+
+@contextmanager
+def compiled(on: bool):
+    before = spacetime.COMPILED
+    spacetime.COMPILED = on
+    try:
+        yield
+    finally:
+        spacetime.COMPILED = before
+
+
+def test_violations_count_what_step_violations_returns():
+    for code, ha, hb, first in itertools.product(range(4), range(4), range(4), (True, False)):
+        for bx, by in itertools.product(range(-2, 3), repeat=2):
+            for (adx, ady), (bdx, bdy) in itertools.product(DELTAS + ((0, 0),), repeat=2):
+                a_now, b_now = (0, 0), (bx, by)
+                a_prev = None if first else (-adx, -ady)
+                b_prev = None if first else (bx - bdx, by - bdy)
+                want = len(step_violations(code, ha, hb, a_prev, a_now, b_prev, b_now))
+                got = search_kernel.violations(
+                    code, ha, hb, first, 0, 0, *(a_prev or (0, 0)), bx, by, *(b_prev or (0, 0))
+                )
+                assert got == want, (code, ha, hb, a_prev, b_prev, b_now)
+
+
+def _in_grid(path):
+    return tuple((min(max(x, 0), 5), min(max(y, 0), 5)) for x, y in path)
+
+
+ops = st.lists(
+    st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), walks(7).map(_in_grid))),
+    min_size=1,
+    max_size=12,
+)
+
+
+@settings(max_examples=60, deadline=None)
+@given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11))
+def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_goal, read_after):
+    """Kept in step change by change (read part way, so the later changes are synced, not built)."""
+    grid = Grid(6, 6)
+    index = FleetIndex(at_goal, dict.fromkeys("abcd"))
+    for k, (vid, path) in enumerate(operations):
+        if path is None:
+            if vid in index:
+                index.remove(vid)
+        else:
+            index.set(vid, path)
+        if k == read_after:
+            arrays_of(index, grid)
+    fleet = arrays_of(index, grid)
+    args, sizes, stay = fleet.kernel_args(), fleet.kernel_sizes(), index.stay
+    near = search_kernel.np.empty(8, search_kernel.np.int32)
+    for t, x, y, me in itertools.product(range(index.horizon + 2), range(6), range(6), (-1, 0, 2)):
+        exclude = None if me < 0 else "abcd"[me]
+        assert search_kernel._occupied(args, sizes, stay, me, x, y, t) == index.occupied((x, y), t, exclude)
+        n = search_kernel._near(args, sizes, stay, me, x, y, t, near)
+        assert ["abcd"[r] for r in near[:n]] == (index.near_of((x, y), t, exclude) or [])
+        for dx, dy in DELTAS:
+            nx, ny = x + dx, y + dy
+            if 0 <= nx < 6 and 0 <= ny < 6:
+                moving = index.moving((nx, ny), (x, y), t, exclude)
+                assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
+
+
+def _both(planner_of, vessel, prefix, **kw):
+    out = []
+    for on in (False, True):
+        with compiled(on):
+            p = planner_of()
+            found = p.plan(vessel, prefix, **kw)
+            out.append((found, p.expansions))
+    return out
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.integers(0, 10_000),
+    st.integers(6, 12),
+    st.integers(2, 14),
+    st.sampled_from([0.0, 0.15]),
+    st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]),
+    st.sampled_from(["strict", "follow", "soft", "safety"]),
+    st.floats(0, 1),
+    st.sampled_from([None, 5, 40]),
+    st.booleans(),
+    st.lists(st.tuples(st.floats(0, 1), st.integers(1, 3)), max_size=3),
+)
+def test_a_search_finds_the_same_plan_compiled(seed, side, n, land, at_goal, mode, cut, budget, anywhere, holds):
+    """Every kind of search, on phase-1 plans (which conflict); the plan followed may hold cells
+    (so that the rest can be resumed at two steps in one cell)."""
+    make = random_scene if anywhere else transit_scene
+    sc = make(seed, width=side, height=side, vessels=n, land=land, at_goal=at_goal)
+    if at_goal is AtGoal.STAY and len({v.goal for v in sc.vessels}) < len(sc.vessels):
+        return
+    paths = plan_all(sc.grid, sc.vessels)
+    me = sc.vessels[seed % len(sc.vessels)]
+    headings = {v.id: v.heading for v in sc.vessels}
+    index = FleetIndex(at_goal, headings, paths)
+    own = paths[me.id]
+    for at, steps in holds:
+        j = int(at * (len(own) - 1))
+        own = own[:j] + (own[j],) * steps + own[j:]
+    index.set(me.id, own)
+    t_from = int(cut * (len(own) - 1))
+    kw = {"budget": budget}
+    if mode == "follow":
+        kw.update(follow=own, after=min(len(own) - 1, t_from + 2))
+    elif mode == "soft":
+        kw.update(strict=False)
+    elif mode == "safety":
+        kw.update(strict=False, rules=False)
+    prefix = own[: t_from + 1] if mode in ("strict", "follow") else (me.start,)
+
+    def planner():
+        return spacetime.SpaceTimePlanner(sc.grid, index, headings, at_goal, exclude=me.id)
+
+    python, fast = _both(planner, me, prefix, **kw)
+    assert fast == python
+
+
+def _fingerprint(result):
+    return (
+        result.status,
+        sorted(result.paths.items()),
+        [repr(e) for e in result.encounters],
+        [repr(d) for d in result.departures],
+    )
+
+
+@pytest.mark.parametrize(
+    "scenario",
+    transit_mix(12, 5, max_vessels=30)
+    + [random_scene(s, width=12, height=12, vessels=25, at_goal=AtGoal.STAY) for s in range(3)]
+    + [transit_scene(s, width=9, height=9, vessels=20, land=0.1, at_goal=AtGoal.STAY) for s in range(3)],
+    ids=lambda s: s.name,
+)
+def test_a_whole_solve_is_the_same_compiled(scenario):
+    with compiled(False):
+        python = _fingerprint(solve(scenario))
+    with compiled(True):
+        fast = _fingerprint(solve(scenario))
+    assert fast == python
