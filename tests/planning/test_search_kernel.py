@@ -1,6 +1,6 @@
 """The compiled search is the Python search, move for move: the same plans, breaches and expansions.
 
-Each test runs both (``spacetime.COMPILED`` switched) on the same input and compares.
+Each test runs both (``compiled_switch.ENABLED`` switched) on the same input and compares.
 """
 
 import itertools
@@ -10,8 +10,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from comcore.model import AtGoal, Grid
+from comcore.model import AtGoal
 from comcore.model.geometry import DELTAS
+from comcore.planning import compiled as compiled_switch
 from comcore.planning import spacetime
 from comcore.planning.astar import plan_all
 from comcore.planning.close_quarters import step_violations
@@ -28,12 +29,12 @@ from comcore.planning.fleet_arrays import arrays_of  # noqa: E402
 
 @contextmanager
 def compiled(on: bool):
-    before = spacetime.COMPILED
-    spacetime.COMPILED = on
+    before = compiled_switch.ENABLED
+    compiled_switch.ENABLED = on
     try:
         yield
     finally:
-        spacetime.COMPILED = before
+        compiled_switch.ENABLED = before
 
 
 def test_violations_count_what_step_violations_returns():
@@ -50,12 +51,8 @@ def test_violations_count_what_step_violations_returns():
                 assert got == want, (code, ha, hb, a_prev, b_prev, b_now)
 
 
-def _in_grid(path):
-    return tuple((min(max(x, 0), 5), min(max(y, 0), 5)) for x, y in path)
-
-
 ops = st.lists(
-    st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), walks(7).map(_in_grid))),
+    st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), walks(7))),
     min_size=1,
     max_size=12,
 )
@@ -64,8 +61,8 @@ ops = st.lists(
 @settings(max_examples=60, deadline=None)
 @given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11))
 def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_goal, read_after):
-    """Kept in step change by change (read part way, so the later changes are synced, not built)."""
-    grid = Grid(6, 6)
+    """Kept in step change by change (read part way, so the later changes are synced, not built);
+    plans reaching past the first ones' cells, off the grid's quarter too, grow the arrays."""
     index = FleetIndex(at_goal, dict.fromkeys("abcd"))
     for k, (vid, path) in enumerate(operations):
         if path is None:
@@ -74,20 +71,19 @@ def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_go
         else:
             index.set(vid, path)
         if k == read_after:
-            arrays_of(index, grid)
-    fleet = arrays_of(index, grid)
+            arrays_of(index)
+    fleet = arrays_of(index)
     args, sizes, stay = fleet.kernel_args(), fleet.kernel_sizes(), index.stay
     near = search_kernel.np.empty(8, search_kernel.np.int32)
-    for t, x, y, me in itertools.product(range(index.horizon + 2), range(6), range(6), (-1, 0, 2)):
+    for t, x, y, me in itertools.product(range(index.horizon + 2), range(-3, 10), range(-3, 10), (-1, 0, 2)):
         exclude = None if me < 0 else "abcd"[me]
         assert search_kernel._occupied(args, sizes, stay, me, x, y, t) == index.occupied((x, y), t, exclude)
         n = search_kernel._near(args, sizes, stay, me, x, y, t, near)
         assert ["abcd"[r] for r in near[:n]] == (index.near_of((x, y), t, exclude) or [])
         for dx, dy in DELTAS:
             nx, ny = x + dx, y + dy
-            if 0 <= nx < 6 and 0 <= ny < 6:
-                moving = index.moving((nx, ny), (x, y), t, exclude)
-                assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
+            moving = index.moving((nx, ny), (x, y), t, exclude)
+            assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
 
 
 def _both(planner_of, vessel, prefix, **kw):

@@ -14,6 +14,7 @@ Only built when numba is installed (the ``fast`` extra); see :mod:`.search_kerne
 
 from __future__ import annotations
 
+from functools import lru_cache
 from weakref import WeakKeyDictionary
 
 import numpy as np
@@ -22,33 +23,39 @@ from numba import njit
 from comcore.model.grid import Grid
 from comcore.planning.occupancy import FleetIndex
 
-__all__ = ["FleetArrays", "arrays_of"]
+__all__ = ["FleetArrays", "arrays_of", "water_of"]
 
 ZONE = 2  # zones of 2**ZONE cells a side, as the index's
 _MIRRORS: WeakKeyDictionary[FleetIndex, FleetArrays] = WeakKeyDictionary()
 
 
-def arrays_of(index: FleetIndex, grid: Grid) -> FleetArrays:
-    """The index's mirror (made on first use, dropped with the index), in step with it."""
+def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArrays:
+    """The index's mirror (made on first use, dropped with the index), in step with it; ``extent``
+    (the grid's width and height) sizes its zones, else the plans do (grown if a plan goes beyond)."""
     mirror = _MIRRORS.get(index)
-    if mirror is None or mirror.grid is not grid:
-        mirror = _MIRRORS[index] = FleetArrays(index, grid)
+    if mirror is None:
+        mirror = _MIRRORS[index] = FleetArrays(index, extent)
     mirror.sync()
     return mirror
+
+
+@lru_cache(maxsize=8)
+def water_of(grid: Grid) -> np.ndarray:
+    """The grid's water cells as booleans indexed ``[x, y]``."""
+    water = np.ones((grid.width, grid.height), np.bool_)
+    for x, y in grid.obstacles:
+        if 0 <= x < grid.width and 0 <= y < grid.height:
+            water[x, y] = False
+    return water
 
 
 class FleetArrays:
     """Flat arrays of the plans in a :class:`FleetIndex` (see the module docstring)."""
 
-    def __init__(self, index: FleetIndex, grid: Grid) -> None:
-        self.index, self.grid = index, grid
-        self.width, self.height = width, height = grid.width, grid.height
-        self.water = np.ones((width, height), np.bool_)  # [x, y]
-        for x, y in grid.obstacles:
-            if 0 <= x < width and 0 <= y < height:
-                self.water[x, y] = False
-        self.zones_x = ((width - 1) >> ZONE) + 1
-        self.zones = self.zones_x * (((height - 1) >> ZONE) + 1)
+    def __init__(self, index: FleetIndex, extent: tuple[int, int]) -> None:
+        self.index = index
+        self.x0, self.y0 = 0, 0  # the zones cover x0 .. x0 + width - 1, y0 .. y0 + height - 1
+        self.width, self.height = extent
         self.ids = sorted(set(index.headings) | set(index.tracks))
         self.rank = {v: i for i, v in enumerate(self.ids)}
         self.stay = index.stay
@@ -57,6 +64,14 @@ class FleetArrays:
     def _build(self) -> None:
         index = self.index
         index.dirty.clear()
+        x1, y1 = self.x0 + self.width, self.y0 + self.height
+        for tr in index.tracks.values():  # zones for every cell of the plans (a plan off the grid too)
+            xs, ys, _ = tr.arrays()
+            self.x0, self.y0 = min(self.x0, int(xs.min())), min(self.y0, int(ys.min()))
+            x1, y1 = max(x1, int(xs.max()) + 1), max(y1, int(ys.max()) + 1)
+        self.width, self.height = x1 - self.x0, y1 - self.y0
+        self.zones_x = ((self.width - 1) >> ZONE) + 1
+        self.zones = self.zones_x * (((self.height - 1) >> ZONE) + 1)
         n = len(self.ids)
         longest = max((len(tr.path) for tr in index.tracks.values()), default=1)
         self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
@@ -67,7 +82,7 @@ class FleetArrays:
         self.next = np.full(n * cap, -1, np.int32)
         self.head = np.full(cap * self.zones, -1, np.int32)
         self.horizon = index.horizon
-        if index._built:
+        if index._built:  # (else entered on the first sync, which builds the index)
             for vid in sorted(index.tracks):
                 self._enter(vid)
         else:
@@ -76,14 +91,21 @@ class FleetArrays:
     def sync(self) -> None:
         """Bring the arrays in step with the index: re-enter the vessels it changed."""
         index = self.index
-        index.ensure_tables()
+        index.ensure_built()
         if self.horizon < 0 or index.horizon + 1 > self.cap:
             self._build()
             return
         dirty = sorted(index.dirty)
         if any(v not in self.rank for v in dirty):  # a vessel the index did not know when made
-            self.__init__(index, self.grid)  # type: ignore[misc]
+            self.__init__(index, (self.width, self.height))  # type: ignore[misc]
             return
+        for vid in dirty:
+            tr = index.tracks.get(vid)
+            if tr is not None and not self._fits(tr):
+                self.x0, self.y0 = self.x0 - self.width // 2, self.y0 - self.height // 2  # grown by half a
+                self.width, self.height = 2 * self.width, 2 * self.height  # side each way: rebuilt rarely
+                self._build()
+                return
         index.dirty.clear()
         for vid in dirty:
             r = self.rank[vid]
@@ -102,39 +124,42 @@ class FleetArrays:
 
     def _enter(self, vid: str) -> None:
         track, r = self.index.tracks[vid], self.rank[vid]
-        cells = np.asarray(track.path, np.int32).reshape(-1, 2)
-        if cells.min() < 0 or cells[:, 0].max() >= self.width or cells[:, 1].max() >= self.height:
-            raise ValueError(f"{vid}'s plan leaves the {self.width} x {self.height} grid")
-        end = len(cells) - 1
-        self.xs[r, : end + 1] = cells[:, 0]
-        self.ys[r, : end + 1] = cells[:, 1]
-        self.courses[r, : end + 1] = [-1 if c is None else int(c) for c in track.courses]
+        xs, ys, courses = track.arrays()
+        end = len(xs) - 1
+        self.xs[r, : end + 1] = xs
+        self.ys[r, : end + 1] = ys
+        self.courses[r, : end + 1] = courses
         self.ends[r] = end
         _link_steps(self._arrays(), r, 0, self._last_step(r, self.horizon), True)
+
+    def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
+        xs, ys, _ = track.arrays()
+        x0, y0 = self.x0, self.y0
+        return bool(xs.min() >= x0 and ys.min() >= y0 and xs.max() < x0 + self.width and ys.max() < y0 + self.height)
 
     def _last_step(self, r: int, horizon: int) -> int:
         return horizon if self.stay else min(int(self.ends[r]), horizon)
 
     def _arrays(self) -> tuple:  # type: ignore[type-arg]
-        return (self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap)
+        return (self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap, self.x0, self.y0)
 
     def kernel_args(self) -> tuple:  # type: ignore[type-arg]
         """What the compiled search reads, in its order."""
         return (self.xs, self.ys, self.courses, self.ends, self.next, self.head)
 
-    def kernel_sizes(self) -> tuple[int, int, int, int]:
-        return (self.zones, self.zones_x, self.cap, self.horizon)
+    def kernel_sizes(self) -> tuple[int, int, int, int, int, int]:
+        return (self.zones, self.zones_x, self.cap, self.horizon, self.x0, self.y0)
 
 
 @njit(cache=True)
 def _link_steps(arrays, r, first, last, add):  # type: ignore[no-untyped-def]
     """Enter (or take out) vessel ``r``'s entries for steps ``first..last``."""
-    xs, ys, ends, nxt, head, zones, zones_x, cap = arrays
+    xs, ys, ends, nxt, head, zones, zones_x, cap, x0, y0 = arrays
     end = ends[r]
     for t in range(first, last + 1):
         s = t if t <= end else end
         x, y = xs[r, s], ys[r, s]
-        z = t * zones + (y >> ZONE) * zones_x + (x >> ZONE)
+        z = t * zones + ((y - y0) >> ZONE) * zones_x + ((x - x0) >> ZONE)
         e = r * cap + t
         if add:
             nxt[e] = head[z]

@@ -17,6 +17,7 @@ from collections.abc import Mapping
 from comcore.model.conflict import Path
 from comcore.model.geometry import Cell, Heading
 from comcore.model.scenario import AtGoal
+from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE
 from comcore.planning.tracks import Track
 
@@ -30,7 +31,12 @@ class FleetIndex:
     """The plans of a set of vessels, indexed by step."""
 
     def __init__(
-        self, at_goal: AtGoal, headings: Mapping[str, Heading | None], paths: Mapping[str, Path] | None = None
+        self,
+        at_goal: AtGoal,
+        headings: Mapping[str, Heading | None],
+        paths: Mapping[str, Path] | None = None,
+        *,
+        tables: bool | None = None,
     ) -> None:
         self.at_goal = at_goal
         self.stay = at_goal is AtGoal.STAY
@@ -43,7 +49,11 @@ class FleetIndex:
         self.visits: dict[Cell, dict[str, float]] = {}
         self.version = 0  # counts the changes, so that answers remembered elsewhere can be dropped
         self.dirty: set[str] = set()  # the vessels changed since a mirror (fleet_arrays) last read them
-        self._built = False  # the per-step tables are built on the first query, then kept up to date
+        self._built = False  # the horizon, visits and tabled vessels are set on the first query, then kept up to date
+        # The per-step dictionaries (occ, zones): kept from the start unless the compiled loops read
+        # the plans from arrays instead (compiled.ENABLED); then made only if a Python reader asks.
+        self.keep_tables = (not compiled.ENABLED) if tables is None else tables
+        self._ready = False  # the dictionaries exist and are up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
         self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)
         for vid in sorted(paths or {}):
@@ -93,7 +103,7 @@ class FleetIndex:
         same_rest = not self.stay or old.path[-1] == new.path[-1]
         last = min(max(old.end, new.end) + 1, self.horizon) if same_rest else self.horizon
         occ, zones = self.occ, self.zones
-        for t in range(old.agrees_until(new), last + 1):
+        for t in range(old.agrees_until(new), last + 1) if self.keep_tables else ():
             a, b = old.cell(t), new.cell(t)
             if a == b:
                 continue
@@ -130,25 +140,43 @@ class FleetIndex:
         if self.stay:
             self._leave_visits(vid, track.path)
 
-    def ensure_tables(self) -> None:
-        """Build the per-step tables now, if no query has yet."""
+    def ensure_built(self) -> None:
+        """Enter the plans now (the horizon, the visits, and the tables if kept), if no query has yet."""
         if not self._built:
             self._built = True
             for vid in sorted(self.tracks):
                 self._add(vid, self.tracks[vid])
+            self._ready = self.keep_tables
+
+    def ensure_tables(self) -> None:
+        """Build the per-step tables now, if no query has yet (made now if they were not kept)."""
+        if self._ready:
+            return
+        self.ensure_built()
+        if not self.keep_tables:
+            self.keep_tables = True
+            self.occ = [{} for _ in range(self.horizon + 1)]
+            self.zones = [{} for _ in range(self.horizon + 1)]
+            for vid in sorted(self._tabled):
+                self._entries(vid, self.tracks[vid], range(self.horizon + 1), add=True)
+        self._ready = True
 
     def _extend(self, horizon: int) -> None:
         """Store steps up to ``horizon``; the new steps repeat the static world (moored vessels)."""
         old = self.horizon
+        self.horizon = horizon
+        if not self.keep_tables:
+            return
         for _ in range(old + 1, horizon + 1):
             self.occ.append({})
             self.zones.append({})
-        self.horizon = horizon
         if self.stay:
             for vid in self._tabled:
                 self._entries(vid, self.tracks[vid], range(old + 1, horizon + 1), add=True)
 
     def _entries(self, vid: str, track: Track, steps: range, *, add: bool) -> None:
+        if not self.keep_tables:
+            return
         occ, zones = self.occ, self.zones
         path, end = track.path, track.end
         if not track.stay and steps.stop > end + 1:
@@ -186,7 +214,7 @@ class FleetIndex:
 
     def near_of(self, cell: Cell, t: int, exclude: str | None) -> list[str] | None:
         """The vessels within close-quarters range of ``cell`` at ``t``, in id order."""
-        if not self._built:
+        if not self._ready:
             self.ensure_tables()
         zones = self.zones[t if t < self.horizon else self.horizon]
         if not zones:
@@ -214,7 +242,7 @@ class FleetIndex:
         on her goal), -1 if none. Only ``stay`` needs it, and only ``stay`` keeps the visits."""
         if not self.stay:
             raise ValueError("last_visit is kept only under at_goal: stay")
-        self.ensure_tables()
+        self.ensure_built()
         return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
 
 

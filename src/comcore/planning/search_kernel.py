@@ -35,6 +35,7 @@ _DX = (0, 1, 0, -1)  # DELTAS: N, E, S, W
 _DY = (1, 0, -1, 0)
 _CODE_OF_TURN = (3, 2, 0, 1)  # close_quarters.CODE_OF_TURN
 _CQ = 2  # close_quarters.CQ_RANGE
+_GONE = -(1 << 30)  # the cell of a vessel that has left (no cell is that far west or south)
 FOUND_GOAL, FOUND_RESUME = 1, 2
 
 
@@ -66,22 +67,25 @@ def violations(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # ty
 
 @njit(cache=True, inline="always")
 def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
-    """Vessel ``r``'s cell at step ``t`` (Track.cell), ``(-1, -1)`` once she has left."""
+    """Vessel ``r``'s cell at step ``t`` (Track.cell), ``(_GONE, _GONE)`` once she has left."""
     end = ends[r]
     if t <= end:
         return xs[r, t], ys[r, t]
     if stay:
         return xs[r, end], ys[r, end]
-    return -1, -1
+    return _GONE, _GONE
 
 
 @njit(cache=True)
 def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon = sizes
+    zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
-    e = head[tt * zones + (y >> ZONE) * zones_x + (x >> ZONE)]
+    zx, zy = (x - x0) >> ZONE, (y - y0) >> ZONE
+    if zx < 0 or zy < 0 or zx >= zones_x or zy >= zones // zones_x:
+        return False  # beyond every plan
+    e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
         if r != me:
@@ -96,9 +100,12 @@ def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
 def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` moves from ``(nx, ny)`` to ``(x, y)`` between ``t`` and ``t + 1``."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon = sizes
+    zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
-    e = head[tt * zones + (ny >> ZONE) * zones_x + (nx >> ZONE)]
+    zx, zy = (nx - x0) >> ZONE, (ny - y0) >> ZONE
+    if zx < 0 or zy < 0 or zx >= zones_x or zy >= zones // zones_x:
+        return False  # beyond every plan
+    e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
         if r != me:
@@ -115,12 +122,12 @@ def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyp
 def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
     """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out``, in rank order; how many."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon = sizes
+    zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
     n = 0
     zones_y = zones // zones_x
-    for zy in range(max(0, (y - _CQ) >> ZONE), min(zones_y - 1, (y + _CQ) >> ZONE) + 1):
-        for zx in range(max(0, (x - _CQ) >> ZONE), min(zones_x - 1, (x + _CQ) >> ZONE) + 1):
+    for zy in range(max(0, (y - y0 - _CQ) >> ZONE), min(zones_y - 1, (y - y0 + _CQ) >> ZONE) + 1):
+        for zx in range(max(0, (x - x0 - _CQ) >> ZONE), min(zones_x - 1, (x - x0 + _CQ) >> ZONE) + 1):
             e = head[tt * zones + zy * zones_x + zx]
             while e >= 0:
                 r = e // cap
@@ -423,3 +430,81 @@ def _cells(nodes, n):  # type: ignore[no-untyped-def]
         out[i, 0], out[i, 1] = nodes[k, 0], nodes[k, 1]
         k = nodes[k, 5]
     return out
+
+
+@njit(cache=True)
+def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: ignore[no-untyped-def]
+    """SpaceTimePlanner._episodes_along: the open episodes at ``t_end`` of the own plan ``oxs, oys``
+    (courses ``ocourses``, -1 for none), as rows of the pool (``(0, 4)``: none)."""
+    near = np.empty(64, np.int32)
+    first = 0
+    for s in range(t_end, -1, -1):
+        m = _near(fleet, sizes, stay, me, oxs[s], oys[s], s, near)
+        if m == 0:
+            first = s + 1
+            break
+    pool = np.empty((64, 4), np.int32)
+    e0, n_eps, top = 0, 0, 0
+    for t in range(first, t_end + 1):
+        h = ocourses[t]
+        if h < 0:
+            return np.empty((0, 4), np.int32)
+        px, py = (oxs[t - 1], oys[t - 1]) if t else (oxs[t], oys[t])
+        pool, near, m, _ = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, px, py, h, oxs[t], oys[t], t, near)
+        e0, n_eps, top = top, m, top + m
+    return pool[e0 : e0 + n_eps].copy()
+
+
+@njit(cache=True)
+def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: ignore[no-untyped-def]
+    """SpaceTimePlanner._breaches: the breaches of the plan ``pxs, pys`` after step ``t0``."""
+    near = np.empty(64, np.int32)
+    pool = np.empty((max(64, 2 * eps.shape[0]), 4), np.int32)
+    pool[: eps.shape[0]] = eps
+    e0, n_eps, top = 0, eps.shape[0], eps.shape[0]
+    total = 0
+    for t in range(t0 + 1, pxs.shape[0]):
+        x, y, nx, ny = pxs[t - 1], pys[t - 1], pxs[t], pys[t]
+        if nx != x or ny != y:
+            dx, dy = nx - x, ny - y
+            course = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+        elif course == _FREE:
+            continue
+        if top + 64 > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
+            pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
+            e0, top = 0, n_eps
+        pool, near, m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
+        e0, n_eps, top = top, m, top + m
+        total += breaches
+    return total
+
+
+@njit(cache=True)
+def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: ignore[no-untyped-def]
+    """The watch's scan: ``(others, steps)``, every other vessel within range of ``me`` on the plan
+    ``oxs, oys`` (last step ``own_end``; after it moored under ``stay``, gone under ``leave``) at
+    steps ``first..last``, in step order, then rank order."""
+    near = np.empty(64, np.int32)
+    out_w = np.empty(256, np.int64)
+    out_t = np.empty(256, np.int64)
+    n = 0
+    for t in range(first, last + 1):
+        if t <= own_end:
+            x, y = oxs[t], oys[t]
+        elif stay:
+            x, y = oxs[own_end], oys[own_end]
+        else:
+            continue
+        m = _near(fleet, sizes, stay, me, x, y, t, near)
+        while m < 0:
+            near = np.empty(near.shape[0] * 2, np.int32)
+            m = _near(fleet, sizes, stay, me, x, y, t, near)
+        if n + m > out_w.shape[0]:
+            size = max(2 * out_w.shape[0], n + m)
+            grown_w, grown_t = np.empty(size, np.int64), np.empty(size, np.int64)
+            grown_w[:n], grown_t[:n] = out_w[:n], out_t[:n]
+            out_w, out_t = grown_w, grown_t
+        for j in range(m):
+            out_w[n], out_t[n] = near[j], t
+            n += 1
+    return out_w[:n], out_t[:n]

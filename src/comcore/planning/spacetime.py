@@ -34,8 +34,6 @@ the state space is finite. ``max_expansions`` bounds the work further.
 
 from __future__ import annotations
 
-import importlib.util
-import os
 from collections.abc import Mapping
 from heapq import heappop, heappush
 from weakref import WeakKeyDictionary
@@ -47,6 +45,7 @@ from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
+from comcore.planning import compiled
 from comcore.planning.close_quarters import CODE_OF_TURN, NOT_JUDGED, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track
@@ -66,13 +65,10 @@ _HOLD = 5
 #: water cells one step north, east, south and west of a cell (``None`` for land or off the grid).
 _WATER: WeakKeyDictionary[FleetIndex, dict[Cell, tuple[Cell | None, ...]]] = WeakKeyDictionary()
 _OPTIONS = tuple(m + (_HOLD,) for m in _MOVES)  # the moves from each course, then the hold
+_NO_EPISODES = np.empty((0, 4), np.int32)
+_NO_CELLS = np.empty(0, np.int64)
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
-
-#: Whether searches run compiled — the same search, move for move (:mod:`.search_kernel`): numba
-#: installed (the ``fast`` extra; imported on the first search, not with comcore) and the
-#: environment variable ``COMCORE_PURE_PYTHON`` not set to 1.
-COMPILED = importlib.util.find_spec("numba") is not None and os.environ.get("COMCORE_PURE_PYTHON", "") != "1"
 
 
 class SpaceTimePlanner:
@@ -150,15 +146,15 @@ class SpaceTimePlanner:
         else:
             own = Track(prefix, vessel.heading, self.at_goal)
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
+        limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
+        if compiled.ENABLED:  # the same search, move for move (search_kernel)
+            return self._compiled(vessel, prefix, own, course, strict, follow, after, limit, rules)
         start_eps = self._episodes_along(own, t0) if course is not None else ()
         if prefix[-1] == goal and self._goal_ok(goal, t0):
             return prefix, 0
         # Under `stay` the goal is taken only after the last visit of another vessel: the
         # heuristic counts that wait too (consistent: it falls by at most one a step).
         t_min = self.index.last_visit(goal, self.exclude) + 1 if self.stay else 0
-        limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
-        if COMPILED:
-            return self._compiled(vessel, prefix, course, start_eps, strict, follow, after, limit, rules)
         tx, ty = goal
         # node: (cell, course, t, penalty, parent index)
         nodes: list[tuple[Cell, int, int, int, int]] = [
@@ -261,8 +257,8 @@ class SpaceTimePlanner:
         self,
         vessel: Vessel,
         prefix: Path,
+        own: Track,
         course: Heading | None,
-        start_eps: Episodes,
         strict: bool,
         follow: Path | None,
         after: int,
@@ -271,22 +267,32 @@ class SpaceTimePlanner:
     ) -> tuple[Path, int] | None:
         """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search`."""
         from comcore.planning import search_kernel  # (numba: imported on the first search)
-        from comcore.planning.fleet_arrays import arrays_of
+        from comcore.planning.fleet_arrays import arrays_of, water_of
 
-        fleet = arrays_of(self.index, self.grid)
+        fleet = arrays_of(self.index, (self.grid.width, self.grid.height))
         rank = fleet.rank
+        me = rank[self.exclude] if self.exclude is not None else -1
         t0 = len(prefix) - 1
         (sx, sy), course0 = prefix[-1], _FREE if course is None else int(course)
-        eps = np.array([(rank[k], c, a, b) for k, c, a, b in start_eps], np.int32).reshape(-1, 4)
-        fx = np.array([c[0] for c in follow] if follow is not None else [], np.int64)
-        fy = np.array([c[1] for c in follow] if follow is not None else [], np.int64)
+        if course is None:
+            eps = _NO_EPISODES
+        else:
+            oxs, oys, ocourses = own.arrays()
+            args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
+            eps = search_kernel.episodes_along(args, sizes, self.stay, me, oxs, oys, ocourses, t0)
+        if prefix[-1] == vessel.goal and self._goal_ok(vessel.goal, t0):
+            return prefix, 0
+        fx, fy = _NO_CELLS, _NO_CELLS
+        if follow is not None:
+            cells = np.asarray(follow, np.int64).reshape(-1, 2)
+            fx, fy = cells[:, 0].copy(), cells[:, 1].copy()
         last_visit = float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0
         found, cells, k, npen, more, expansions = search_kernel.search(
             fleet.kernel_args(),
             fleet.kernel_sizes(),
-            fleet.water,
+            water_of(self.grid),
             self.stay,
-            rank[self.exclude] if self.exclude is not None else -1,
+            me,
             self.t_static,
             (sx, sy, course0, t0),
             vessel.goal,
@@ -309,7 +315,14 @@ class SpaceTimePlanner:
         if found == search_kernel.FOUND_RESUME:
             assert follow is not None
             return path + follow[k + 1 :], npen // PENALTY + more
-        return path, (npen // PENALTY if rules else self._breaches(path, t0, course0, start_eps))
+        if rules:
+            return path, npen // PENALTY
+        xy = np.asarray(path, np.int64)
+        args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
+        breaches = search_kernel.breaches_along(
+            args, sizes, self.stay, me, xy[:, 0].copy(), xy[:, 1].copy(), t0, course0, eps
+        )
+        return path, int(breaches)
 
     def _tail_clear(
         self, eps: Episodes, cell: Cell, h: int, t: int, tail: Path, goal: Cell, strict: bool

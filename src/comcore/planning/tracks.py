@@ -32,7 +32,7 @@ _COURSE = {d: Heading(i) for d, i in HEADING_OF_DELTA.items()}
 class Track:
     """Per-step lookups on one path (precomputed: O(1) each)."""
 
-    __slots__ = ("path", "stay", "courses", "end")
+    __slots__ = ("path", "stay", "courses", "end", "_arrays")
 
     def __init__(self, path: Path, heading: Heading | None, at_goal: AtGoal) -> None:
         self.path = path
@@ -50,6 +50,18 @@ class Track:
                 px, py = x, y
             courses.append(cur)
         self.courses = courses
+        self._arrays: tuple | None = None  # type: ignore[type-arg]
+
+    def arrays(self) -> tuple:  # type: ignore[type-arg]
+        """``(xs, ys, courses)`` as numpy int64 arrays, a course ``-1`` where it is ``None`` (made once:
+        what the compiled loops read)."""
+        if self._arrays is None:
+            import numpy as np
+
+            cells = np.asarray(self.path, np.int64).reshape(-1, 2)
+            courses = np.array([-1 if c is None else int(c) for c in self.courses], np.int64)
+            self._arrays = (cells[:, 0].copy(), cells[:, 1].copy(), courses)
+        return self._arrays
 
     def cell(self, t: int) -> Cell | None:
         if t <= self.end:

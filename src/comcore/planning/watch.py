@@ -25,6 +25,7 @@ from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Conflict
+from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
@@ -99,7 +100,7 @@ class ProblemWatch:
         problem is read from the heap.
         """
         index, heap = self.index, self._heap
-        index.ensure_tables()
+        index.ensure_built()
         # The other pairs: the first live entry of the heap not of a changed vessel.
         aside = []
         other: Problem | None = None
@@ -161,7 +162,7 @@ class ProblemWatch:
 
     def _scan(self, v: str, *, since: int = 0, kept: dict[str, list[int]] | None = None) -> None:
         index = self.index
-        index.ensure_tables()  # (before the horizon is read: building the tables sets it)
+        index.ensure_built()  # (before the horizon is read: entering the plans sets it)
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
@@ -186,7 +187,9 @@ def _in_range_steps_of(
     index: FleetIndex, v: str, tr: Track, steps: range, found: dict[str, list[int]], skip: Set[str] = frozenset()
 ) -> dict[str, list[int]]:
     """``found``, with the ``steps`` at which each other vessel (but those in ``skip``) is within range
-    of ``v`` on track ``tr``, appended in order (the index's tables built)."""
+    of ``v`` on track ``tr``, appended in order (compiled if it may: :func:`search_kernel.in_range`)."""
+    if compiled.ENABLED:
+        return _in_range_steps_compiled(index, v, tr, steps, found, skip)
     near_of = index.near_of
     for t in steps:
         c = tr.cell(t)
@@ -197,6 +200,35 @@ def _in_range_steps_of(
             for w in ws:
                 if w not in skip:
                     found.setdefault(w, []).append(t)
+    return found
+
+
+def _in_range_steps_compiled(
+    index: FleetIndex, v: str, tr: Track, steps: range, found: dict[str, list[int]], skip: Set[str]
+) -> dict[str, list[int]]:
+    from comcore.planning import search_kernel  # (numba: imported on first use)
+    from comcore.planning.fleet_arrays import arrays_of
+
+    if not steps:
+        return found
+    fleet = arrays_of(index)
+    xs, ys, _ = tr.arrays()
+    ws, ts = search_kernel.in_range(
+        fleet.kernel_args(),
+        fleet.kernel_sizes(),
+        index.stay,
+        fleet.rank.get(v, -1),
+        xs,
+        ys,
+        tr.end,
+        steps[0],
+        steps[-1],
+    )
+    ids = fleet.ids
+    for w, t in zip(ws.tolist(), ts.tolist(), strict=True):
+        wid = ids[w]
+        if wid not in skip:
+            found.setdefault(wid, []).append(t)
     return found
 
 
