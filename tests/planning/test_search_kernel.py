@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from comcore.model import AtGoal
+from comcore.model import AtGoal, Heading
 from comcore.model.geometry import DELTAS
 from comcore.planning import compiled as compiled_switch
 from comcore.planning import spacetime
@@ -18,6 +18,7 @@ from comcore.planning.astar import plan_all
 from comcore.planning.close_quarters import step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.solver import solve
+from comcore.planning.watch import first_breaches, first_problem, in_range_steps
 from comcore.traffic import random_scene, transit_mix, transit_scene
 
 from .strategies import walks
@@ -37,6 +38,9 @@ def compiled(on: bool):
         compiled_switch.ENABLED = before
 
 
+_BIT = {"starboard": search_kernel.STARBOARD, "ahead": search_kernel.AHEAD, "stand-on": search_kernel.OFF}
+
+
 def test_violations_count_what_step_violations_returns():
     for code, ha, hb, first in itertools.product(range(4), range(4), range(4), (True, False)):
         for bx, by in itertools.product(range(-2, 3), repeat=2):
@@ -44,11 +48,10 @@ def test_violations_count_what_step_violations_returns():
                 a_now, b_now = (0, 0), (bx, by)
                 a_prev = None if first else (-adx, -ady)
                 b_prev = None if first else (bx - bdx, by - bdy)
-                want = len(step_violations(code, ha, hb, a_prev, a_now, b_prev, b_now))
-                got = search_kernel.violations(
-                    code, ha, hb, first, 0, 0, *(a_prev or (0, 0)), bx, by, *(b_prev or (0, 0))
-                )
-                assert got == want, (code, ha, hb, a_prev, b_prev, b_now)
+                found = step_violations(code, ha, hb, a_prev, a_now, b_prev, b_now)
+                args = (code, ha, hb, first, 0, 0, *(a_prev or (0, 0)), bx, by, *(b_prev or (0, 0)))
+                assert search_kernel.violations(*args) == len(found), (code, ha, hb, a_prev, b_prev, b_now)
+                assert search_kernel.violation_bits(*args) == sum(_BIT[what] for _, what in found)
 
 
 ops = st.lists(
@@ -84,6 +87,28 @@ def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_go
             nx, ny = x + dx, y + dy
             moving = index.moving((nx, ny), (x, y), t, exclude)
             assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
+
+
+fleets = st.dictionaries(st.sampled_from("abcde"), walks(8), min_size=2, max_size=5)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    fleets, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.lists(st.sampled_from(range(4)), min_size=5, max_size=5)
+)
+def test_a_pair_is_judged_the_same_compiled(fleet, at_goal, courses):
+    """The watch's first problem of a pair, and its breach episodes, compiled and not."""
+    headings = {v: Heading(courses["abcde".index(v)]) for v in fleet}
+    index = FleetIndex(at_goal, headings, fleet)
+    tracks = index.tracks
+    for (a, b), steps in in_range_steps(tracks, index.stay).items():
+        got = {}
+        for on in (False, True):
+            with compiled(on):
+                problem = first_problem(a, b, tracks[a], tracks[b], steps)
+                breaches = first_breaches(a, b, tracks[a], tracks[b], steps)
+            got[on] = (repr(problem), [repr(e) for e in breaches])
+        assert got[True] == got[False]
 
 
 def _both(planner_of, vessel, prefix, **kw):

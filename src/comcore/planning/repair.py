@@ -43,7 +43,7 @@ from comcore.planning.problems import Problem, Situation, conflict_situation, ep
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
-from comcore.planning.watch import ProblemWatch, judge_pair
+from comcore.planning.watch import ProblemWatch, first_breaches
 
 __all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
@@ -420,13 +420,12 @@ def _departures(watch: ProblemWatch) -> list[Departure]:
     tracks = watch.index.tracks
     episodes = []
     for (a, b), steps in watch.pairs():
-        episodes.extend(judge_pair(a, b, tracks[a], tracks[b], steps, first_only=False)[0])
+        episodes.extend(first_breaches(a, b, tracks[a], tracks[b], steps))
     episodes.sort(key=lambda e: (e.start, e.a, e.b))
     out = []
     for ep in episodes:
-        if ep.judged and not ep.compliant:
-            t, rule, what = ep.breaches[0]
-            out.append(
-                Departure(t, (ep.a, ep.b), ep.type, ep.give_way, ep.stand_on, rule, ep.describe_breach(t, rule, what))
-            )
+        t, rule, what = ep.breaches[0]
+        out.append(
+            Departure(t, (ep.a, ep.b), ep.type, ep.give_way, ep.stand_on, rule, ep.describe_breach(t, rule, what))
+        )
     return out

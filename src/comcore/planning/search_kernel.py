@@ -39,18 +39,23 @@ _GONE = -(1 << 30)  # the cell of a vessel that has left (no cell is that far we
 FOUND_GOAL, FOUND_RESUME = 1, 2
 
 
+#: The breaches at one step, as bits: Rule 14 (starboard to starboard), Rule 15 (ahead of the
+#: stand-on), Rule 17 (the stand-on off her course and speed) — step_violations' order.
+STARBOARD, AHEAD, OFF = 1, 2, 4
+
+
 @njit(cache=True, inline="always")
-def violations(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # type: ignore[no-untyped-def]
-    """The number of breaches :func:`step_violations` returns (``first``: the episode's entry step)."""
+def violation_bits(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # type: ignore[no-untyped-def]
+    """:func:`step_violations` as bits (``first``: the episode's entry step, no previous cells)."""
     if code == _HEAD_ON:
         ux, uy = _DX[ha0], _DY[ha0]
         dx, dy = bx - ax, by - ay
         s, c = dx * ux + dy * uy, dy * ux - dx * uy
         if first:
-            return 1 if s == 0 and c <= 0 else 0
+            return STARBOARD if s == 0 and c <= 0 else 0
         px, py = bpx - apx, bpy - apy
         sp, cp = px * ux + py * uy, py * ux - px * uy
-        return 1 if sp > 0 and s <= 0 and (c <= 0 or (s < 0 and cp <= 0)) else 0
+        return STARBOARD if sp > 0 and s <= 0 and (c <= 0 or (s < 0 and cp <= 0)) else 0
     if code == _A_GIVES_WAY or code == _B_GIVES_WAY:
         if code == _A_GIVES_WAY:
             gx, gy, sx, sy, spx, spy, hs0 = ax, ay, bx, by, bpx, bpy, hb0
@@ -58,11 +63,18 @@ def violations(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # ty
             gx, gy, sx, sy, spx, spy, hs0 = bx, by, ax, ay, apx, apy, ha0
         ux, uy = _DX[hs0], _DY[hs0]
         dx, dy = gx - sx, gy - sy
-        n = 1 if dx * uy - dy * ux == 0 and dx * ux + dy * uy > 0 else 0
+        bits = AHEAD if dx * uy - dy * ux == 0 and dx * ux + dy * uy > 0 else 0
         if not first and (sx - spx != ux or sy - spy != uy):
-            n += 1
-        return n
+            bits |= OFF
+        return bits
     return 0
+
+
+@njit(cache=True, inline="always")
+def violations(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy):  # type: ignore[no-untyped-def]
+    """The number of breaches :func:`step_violations` returns."""
+    bits = violation_bits(code, ha0, hb0, first, ax, ay, apx, apy, bx, by, bpx, bpy)
+    return (bits & 1) + ((bits >> 1) & 1) + ((bits >> 2) & 1)
 
 
 @njit(cache=True, inline="always")
@@ -508,3 +520,73 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
             out_w[n], out_t[n] = near[j], t
             n += 1
     return out_w[:n], out_t[:n]
+
+
+NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
+
+
+@njit(cache=True, inline="always")
+def _at(xs, ys, end, stay, t):  # type: ignore[no-untyped-def]
+    if t <= end:
+        return xs[t], ys[t]
+    if stay:
+        return xs[end], ys[end]
+    return _GONE, _GONE
+
+
+@njit(cache=True)
+def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only):  # type: ignore[no-untyped-def]
+    """watch.judge_pair on two plans over their in-range ``steps``: rows ``(kind, t, episode start,
+    code, breach bits, episode end)``. With ``first_only`` the pair's first problem alone (none: no
+    row), the walk stopping there; else the first breach of every episode that has one (``BREACH``
+    rows)."""
+    out = np.empty((1 if first_only else 8, 6), np.int64)
+    n = 0
+    prev_t = -2
+    code, start = _NOT_JUDGED, -1
+    breached = False
+    for i in range(steps.shape[0]):
+        t = steps[i]
+        ax, ay = _at(xa, ya, end_a, stay, t)
+        bx, by = _at(xb, yb, end_b, stay, t)
+        if first_only and ax == bx and ay == by:
+            out[0, 0], out[0, 1] = VERTEX, t
+            return out
+        entry = t != prev_t + 1
+        prev_t = t
+        a_under_way = 0 < end_a and t <= end_a
+        b_under_way = 0 < end_b and t <= end_b
+        if entry or start < 0:
+            ha, hb = ca[t if t < end_a else end_a], cb[t if t < end_b else end_b]
+            if ha < 0 or hb < 0 or not (a_under_way and b_under_way):
+                code = _NOT_JUDGED
+            else:
+                code = _CODE_OF_TURN[(hb - ha) % 4]
+            start, breached = t, False
+        elif breached:
+            out[n - 1, 5] = t  # the episode with a breach goes on
+        if code != _NOT_JUDGED and a_under_way and b_under_way:
+            ha0, hb0 = ca[start if start < end_a else end_a], cb[start if start < end_b else end_b]
+            if entry:
+                bits = violation_bits(code, ha0, hb0, True, ax, ay, 0, 0, bx, by, 0, 0)
+            else:
+                pax, pay = _at(xa, ya, end_a, stay, t - 1)
+                pbx, pby = _at(xb, yb, end_b, stay, t - 1)
+                bits = violation_bits(code, ha0, hb0, False, ax, ay, pax, pay, bx, by, pbx, pby)
+            if bits and not breached:
+                breached = True
+                if n == out.shape[0]:
+                    grown = np.empty((2 * n, 6), np.int64)
+                    grown[:n] = out[:n]
+                    out = grown
+                out[n, 0], out[n, 1], out[n, 2], out[n, 3], out[n, 4], out[n, 5] = BREACH, t, start, code, bits, t
+                n += 1
+                if first_only:
+                    return out
+        if first_only:
+            nax, nay = _at(xa, ya, end_a, stay, t + 1)
+            nbx, nby = _at(xb, yb, end_b, stay, t + 1)
+            if nax != _GONE and (nax != ax or nay != ay) and nax == bx and nay == by and nbx == ax and nby == ay:
+                out[0, 0], out[0, 1] = SWAP, t
+                return out
+    return out[:n]

@@ -24,6 +24,8 @@ from bisect import bisect_left
 from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
+import numpy as np
+
 from comcore.model.conflict import Conflict
 from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
@@ -31,7 +33,7 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
-__all__ = ["ProblemWatch", "judge_pair"]
+__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches"]
 
 Pair = tuple[str, str]
 
@@ -148,7 +150,7 @@ class ProblemWatch:
                     continue
                 a, b = (v, w) if v < w else (w, v)
                 ta, tb = (changed.get(a) or tracks[a]), (changed.get(b) or tracks[b])
-                _, problem = judge_pair(a, b, ta, tb, ts, first_only=True)
+                problem = first_problem(a, b, ta, tb, ts)
                 if problem is not None:
                     found.append(problem)
         if not found:
@@ -177,7 +179,7 @@ class ProblemWatch:
         self.steps[pair] = steps
         version = self._version.get(pair, 0) + 1
         self._version[pair] = version
-        _, problem = judge_pair(a, b, tracks[a], tracks[b], steps, first_only=True)
+        problem = first_problem(a, b, tracks[a], tracks[b], steps)
         if problem is not None:
             self.best[pair] = problem
             heappush(self._heap, (_order(problem), pair, version))
@@ -302,6 +304,64 @@ def _order(p: Problem) -> tuple:  # type: ignore[type-arg]
         c = p.conflict
         return (c.key[0], 0, c.key[1], c.key[2], c.key[3])
     return (p.key[0], 1, p.key[2], p.key[3])
+
+
+_RULES = ((1, "14", "starboard"), (2, "15", "ahead"), (4, "17", "stand-on"))  # search_kernel's breach bits
+
+
+def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Problem | None:
+    """``judge_pair(a, b, ta, tb, steps, first_only=True)[1]`` — compiled if it may
+    (:func:`search_kernel.pair_problems`, the same walk)."""
+    if not compiled.ENABLED:
+        return judge_pair(a, b, ta, tb, steps, first_only=True)[1]
+    rows = pair_rows(ta, tb, steps, first_only=True)
+    if not len(rows):
+        return None
+    kind, t, start, code, bits, _ = rows[0].tolist()
+    from comcore.planning.search_kernel import BREACH, VERTEX
+
+    ca, cb = ta.cell(t), tb.cell(t)
+    assert ca is not None and cb is not None
+    if kind == VERTEX:
+        c = Conflict.vertex(t, ca, a, b)
+        return Problem((c.key[0], 0, a, b), t, ca, (a, b), c.kind.value, conflict=c)
+    if kind == BREACH:
+        ep = new_episode(a, b, start, code)
+        ep.end = t
+        ep.breaches = [(t, rule, what) for bit, rule, what in _RULES if bits & bit]
+        _, rule, what = ep.breaches[0]
+        cell = ta.path[min(t, ta.end)]
+        return Problem((2 * t, 1, a, b), t, cell, (a, b), "close-quarters", episode=ep, rule=rule, what=what)
+    c = Conflict.swap(t, a, ca, b, cb)
+    return Problem((c.key[0], 0, a, b), t, c.cell, (a, b), c.kind.value, conflict=c)
+
+
+def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> list[Episode]:
+    """The judged episodes of ``judge_pair(a, b, ta, tb, steps, first_only=False)`` that have a breach,
+    each with her first breach alone (all a report of departures needs) — compiled if it may."""
+    if not compiled.ENABLED:
+        episodes = [ep for ep in judge_pair(a, b, ta, tb, steps, first_only=False)[0] if ep.judged and not ep.compliant]
+        for ep in episodes:
+            del ep.breaches[1:]
+        return episodes
+    out = []
+    for _, t, start, code, bits, end in pair_rows(ta, tb, steps, first_only=False).tolist():
+        ep = new_episode(a, b, start, code)
+        ep.end = end
+        _, rule, what = next(r for r in _RULES if bits & r[0])
+        ep.breaches = [(t, rule, what)]
+        out.append(ep)
+    return out
+
+
+def pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
+    from comcore.planning import search_kernel  # (numba: imported on first use)
+
+    xa, ya, ca = ta.arrays()
+    xb, yb, cb = tb.arrays()
+    return search_kernel.pair_problems(
+        xa, ya, ca, ta.end, xb, yb, cb, tb.end, ta.stay, np.asarray(steps, np.int64), first_only
+    )
 
 
 def judge_pair(
