@@ -80,11 +80,16 @@ def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_go
     near = search_kernel.np.empty(8, search_kernel.np.int32)
     for t, x, y, me in itertools.product(range(index.horizon + 2), range(-3, 10), range(-3, 10), (-1, 0, 2)):
         exclude = None if me < 0 else "abcd"[me]
-        assert search_kernel._occupied(args, sizes, stay, me, x, y, t) == index.occupied((x, y), t, exclude)
         n = search_kernel._near(args, sizes, stay, me, x, y, t, near)
         assert ["abcd"[r] for r in near[:n]] == (index.near_of((x, y), t, exclude) or [])
+        inside = fleet.x0 <= x < fleet.x0 + fleet.width and fleet.y0 <= y < fleet.y0 + fleet.height
+        if not inside:
+            continue  # (occupancy and swaps are asked of the grid's cells only, which the box holds)
+        assert search_kernel._occupied(args, sizes, stay, me, x, y, t) == index.occupied((x, y), t, exclude)
         for dx, dy in DELTAS:
             nx, ny = x + dx, y + dy
+            if not (fleet.x0 <= nx < fleet.x0 + fleet.width and fleet.y0 <= ny < fleet.y0 + fleet.height):
+                continue
             moving = index.moving((nx, ny), (x, y), t, exclude)
             assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
 

@@ -35,6 +35,12 @@ def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArray
     mirror = _MIRRORS.get(index)
     if mirror is None:
         mirror = _MIRRORS[index] = FleetArrays(index, extent)
+    elif (
+        mirror.x0 > 0 or mirror.y0 > 0 or mirror.x0 + mirror.width < extent[0] or mirror.y0 + mirror.height < extent[1]
+    ):
+        mirror.width = max(mirror.x0 + mirror.width, extent[0]) - mirror.x0  # made by a reader with no grid:
+        mirror.height = max(mirror.y0 + mirror.height, extent[1]) - mirror.y0  # the grid's cells now too
+        mirror._build()
     mirror.sync()
     return mirror
 

@@ -18,8 +18,6 @@ counted; the same tests hold the two equal on every case of the small grid.
 
 from __future__ import annotations
 
-import heapq
-
 import numpy as np
 from numba import njit
 from numba.core import types
@@ -90,13 +88,12 @@ def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
-    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
+    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t`` (a cell in the arrays' box:
+    the grid's are; no check here, it costs a tenth of the search)."""
     xs, ys, courses, ends, nxt, head = fleet
     zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
     zx, zy = (x - x0) >> ZONE, (y - y0) >> ZONE
-    if zx < 0 or zy < 0 or zx >= zones_x or zy >= zones // zones_x:
-        return False  # beyond every plan
     e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
@@ -115,8 +112,6 @@ def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyp
     zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
     zx, zy = (nx - x0) >> ZONE, (ny - y0) >> ZONE
-    if zx < 0 or zy < 0 or zx >= zones_x or zy >= zones // zones_x:
-        return False  # beyond every plan
     e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
@@ -132,7 +127,8 @@ def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyp
 
 @njit(cache=True)
 def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
-    """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out``, in rank order; how many."""
+    """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out`` (room for the whole
+    fleet), in rank order; how many."""
     xs, ys, courses, ends, nxt, head = fleet
     zones, zones_x, cap, horizon, x0, y0 = sizes
     tt = t if t < horizon else horizon
@@ -146,8 +142,6 @@ def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
                 if r != me:
                     cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
                     if -_CQ <= cx - x <= _CQ and -_CQ <= cy - y <= _CQ:
-                        if n == out.shape[0]:
-                            return -1  # (more than the buffer: the caller grows it)
                         out[n] = r
                         n += 1
                 e = nxt[e]
@@ -164,19 +158,12 @@ def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
-    step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]``. Returns
-    ``(pool, how many, breaches)`` (the pool grown if need be)."""
+    step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]`` (room for
+    the whole fleet there: :func:`_room`). Returns ``(how many, breaches)``."""
     xs, ys, courses, ends, nxt, head = fleet
     m = _near(fleet, sizes, stay, me, nx, ny, t, near)
-    while m < 0:
-        near = np.empty(near.shape[0] * 2, np.int32)
-        m = _near(fleet, sizes, stay, me, nx, ny, t, near)
     if m == 0:
-        return pool, near, 0, 0
-    if top + m > pool.shape[0]:
-        grown = np.empty((max(pool.shape[0] * 2, top + m), 4), np.int32)
-        grown[:top] = pool[:top]
-        pool = grown
+        return 0, 0
     breaches = 0
     i = 0
     for j in range(m):
@@ -202,7 +189,17 @@ def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near
         pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, code, h, hk
         if code != _NOT_JUDGED:
             breaches += violations(code, h, hk, True, nx, ny, 0, 0, xs[k, t], ys[k, t], 0, 0)
-    return pool, near, m, breaches
+    return m, breaches
+
+
+@njit(cache=True)
+def _room(pool, top, fleet_size):  # type: ignore[no-untyped-def]
+    """``pool``, grown if it has no room for a step's episodes (one per vessel at most) after ``top``."""
+    if top + fleet_size <= pool.shape[0]:
+        return pool
+    grown = np.empty((max(2 * pool.shape[0], top + fleet_size), 4), np.int32)
+    grown[:top] = pool[:top]
+    return grown
 
 
 @njit(cache=True)
@@ -223,7 +220,8 @@ def _tail_clear(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, t, fx, fy
             return pool, near, 0, j
         if (nx != x or ny != y) and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
             return pool, near, 0, j
-        pool, near, m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
+        pool = _room(pool, top, near.shape[0])
+        m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
         if breaches and strict:
             return pool, near, 0, j
         total += breaches
@@ -284,7 +282,7 @@ def search(  # type: ignore[no-untyped-def]
     n_start = start_eps.shape[0]
     pool[:n_start] = start_eps
     top = n_start
-    near = np.empty(64, np.int32)
+    near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     nodes[0, 0], nodes[0, 1], nodes[0, 2], nodes[0, 3], nodes[0, 4], nodes[0, 5] = sx, sy, course0, t0, 0, -1
     nodes[0, 6], nodes[0, 7] = 0, n_start
     count = 1
@@ -292,7 +290,11 @@ def search(  # type: ignore[no-untyped-def]
     h0 = float(abs(sx - tx) + abs(sy - ty))
     if t_min - t0 > h0:
         h0 = t_min - t0
-    heap = [(t0 + weight * h0, -t0, 0)]
+    heap_f = np.empty(1024, np.float64)  # the open list: a binary heap on (f, -g, node), in arrays
+    heap_g = np.empty(1024, np.int64)
+    heap_n = np.empty(1024, np.int64)
+    heap_f[0], heap_g[0], heap_n[0] = t0 + weight * h0, -t0, 0
+    size = 1
     closed = Dict.empty(key_type=types.int64, value_type=types.int64)
     chain = np.empty(1024, np.int64)
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
@@ -305,12 +307,16 @@ def search(  # type: ignore[no-untyped-def]
     checks = tail_checks if len(resume_at) > 0 and rules else 0
     blocked_to = after
     expansions = 0
-    while len(heap) > 0 and expansions < limit:
-        _, _, n = heapq.heappop(heap)
+    while size > 0 and expansions < limit:
+        n = heap_n[0]
+        size -= 1
+        if size > 0:
+            _sift_down(heap_f, heap_g, heap_n, size, heap_f[size], heap_g[size], heap_n[size])
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
-            pool, near, m, breaches = _step(
+            pool = _room(pool, top, near.shape[0])
+            m, breaches = _step(
                 fleet, sizes, stay, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
             )
             if breaches:
@@ -369,9 +375,8 @@ def search(  # type: ignore[no-untyped-def]
             if nh == _FREE or not rules:
                 pass
             elif not strict or at_goal or resumable:
-                pool, near, m, breaches = _step(
-                    fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near
-                )
+                pool = _room(pool, top, near.shape[0])
+                m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
                 if breaches and strict:
                     continue
             else:
@@ -425,8 +430,52 @@ def search(  # type: ignore[no-untyped-def]
             hh = float(abs(nx - tx) + abs(ny - ty))
             if t_min - t - 1 > hh:
                 hh = t_min - t - 1
-            heapq.heappush(heap, (g + weight * hh, -g, c))
+            if size == heap_f.shape[0]:
+                heap_f, heap_g, heap_n = _grown(heap_f), _grown(heap_g), _grown(heap_n)
+            _sift_up(heap_f, heap_g, heap_n, size, g + weight * hh, -g, c)
+            size += 1
     return 0, np.empty((0, 2), np.int64), -1, 0, 0, expansions
+
+
+@njit(cache=True, inline="always")
+def _before(f1, g1, n1, f2, g2, n2):  # type: ignore[no-untyped-def]
+    """Tuple order of ``(f, -g, node)``, as heapq compares the Python search's entries."""
+    return f1 < f2 or (f1 == f2 and (g1 < g2 or (g1 == g2 and n1 < n2)))
+
+
+@njit(cache=True)
+def _sift_up(hf, hg, hn, i, f, g, n):  # type: ignore[no-untyped-def]
+    while i > 0:
+        p = (i - 1) >> 1
+        if not _before(f, g, n, hf[p], hg[p], hn[p]):
+            break
+        hf[i], hg[i], hn[i] = hf[p], hg[p], hn[p]
+        i = p
+    hf[i], hg[i], hn[i] = f, g, n
+
+
+@njit(cache=True)
+def _sift_down(hf, hg, hn, size, f, g, n):  # type: ignore[no-untyped-def]
+    """Put ``(f, g, n)`` at the root of the heap of ``size`` entries and sift it down."""
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= size:
+            break
+        if c + 1 < size and _before(hf[c + 1], hg[c + 1], hn[c + 1], hf[c], hg[c], hn[c]):
+            c += 1
+        if not _before(hf[c], hg[c], hn[c], f, g, n):
+            break
+        hf[i], hg[i], hn[i] = hf[c], hg[c], hn[c]
+        i = c
+    hf[i], hg[i], hn[i] = f, g, n
+
+
+@njit(cache=True)
+def _grown(a):  # type: ignore[no-untyped-def]
+    out = np.empty(2 * a.shape[0], a.dtype)
+    out[: a.shape[0]] = a
+    return out
 
 
 @njit(cache=True)
@@ -448,7 +497,7 @@ def _cells(nodes, n):  # type: ignore[no-untyped-def]
 def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._episodes_along: the open episodes at ``t_end`` of the own plan ``oxs, oys``
     (courses ``ocourses``, -1 for none), as rows of the pool (``(0, 4)``: none)."""
-    near = np.empty(64, np.int32)
+    near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     first = 0
     for s in range(t_end, -1, -1):
         m = _near(fleet, sizes, stay, me, oxs[s], oys[s], s, near)
@@ -456,13 +505,14 @@ def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: 
             first = s + 1
             break
     pool = np.empty((64, 4), np.int32)
-    e0, n_eps, top = 0, 0, 0
+    e0, n_eps, top = 0, 0, 0  # (each step's episodes after the last's: a prefix is short)
     for t in range(first, t_end + 1):
         h = ocourses[t]
         if h < 0:
             return np.empty((0, 4), np.int32)
         px, py = (oxs[t - 1], oys[t - 1]) if t else (oxs[t], oys[t])
-        pool, near, m, _ = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, px, py, h, oxs[t], oys[t], t, near)
+        pool = _room(pool, top, near.shape[0])
+        m, _ = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, px, py, h, oxs[t], oys[t], t, near)
         e0, n_eps, top = top, m, top + m
     return pool[e0 : e0 + n_eps].copy()
 
@@ -470,7 +520,7 @@ def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: 
 @njit(cache=True)
 def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._breaches: the breaches of the plan ``pxs, pys`` after step ``t0``."""
-    near = np.empty(64, np.int32)
+    near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     pool = np.empty((max(64, 2 * eps.shape[0]), 4), np.int32)
     pool[: eps.shape[0]] = eps
     e0, n_eps, top = 0, eps.shape[0], eps.shape[0]
@@ -482,10 +532,11 @@ def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: 
             course = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
         elif course == _FREE:
             continue
-        if top + 64 > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
+        if top + near.shape[0] > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
             pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
             e0, top = 0, n_eps
-        pool, near, m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
+            pool = _room(pool, top, near.shape[0])
+        m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
         e0, n_eps, top = top, m, top + m
         total += breaches
     return total
@@ -496,7 +547,7 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
     """The watch's scan: ``(others, steps)``, every other vessel within range of ``me`` on the plan
     ``oxs, oys`` (last step ``own_end``; after it moored under ``stay``, gone under ``leave``) at
     steps ``first..last``, in step order, then rank order."""
-    near = np.empty(64, np.int32)
+    near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     out_w = np.empty(256, np.int64)
     out_t = np.empty(256, np.int64)
     n = 0
@@ -508,9 +559,6 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
         else:
             continue
         m = _near(fleet, sizes, stay, me, x, y, t, near)
-        while m < 0:
-            near = np.empty(near.shape[0] * 2, np.int32)
-            m = _near(fleet, sizes, stay, me, x, y, t, near)
         if n + m > out_w.shape[0]:
             size = max(2 * out_w.shape[0], n + m)
             grown_w, grown_t = np.empty(size, np.int64), np.empty(size, np.int64)
