@@ -25,6 +25,7 @@ from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS
 from comcore.model.grid import Grid
 from comcore.model.vessel import Vessel
+from comcore.planning import compiled
 
 __all__ = ["PathFinder", "HeadingAStar", "plan_all"]
 
@@ -49,6 +50,8 @@ class HeadingAStar:
         gx, gy = vessel.goal
         if vessel.start == vessel.goal:
             return (vessel.start,)
+        if compiled.ENABLED:  # the same search, step for step (astar_kernel)
+            return self._compiled(grid, vessel)
         start = (sx + sy * width) * 5 + (_FREE if vessel.heading is None else int(vessel.heading))
         g_score = {start: 0}
         parent: dict[int, int] = {}
@@ -79,11 +82,39 @@ class HeadingAStar:
                 parent[nstate] = state
                 counter += 1
                 heappush(heap, (g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate, nx, ny))
-        raise NoPathError(
-            vessel.id,
-            f"no path from {list(vessel.start)} to {list(vessel.goal)}"
-            + ("" if vessel.heading is None else f" starting on heading {vessel.heading.name}"),
-        )
+        raise _no_path(vessel)
+
+    @staticmethod
+    def _compiled(grid: Grid, vessel: Vessel) -> Path:
+        from comcore.planning import astar_kernel  # (numba: imported on the first search)
+
+        tables = _tables(grid)
+        tables.searches += 1
+        (sx, sy), (gx, gy) = vessel.start, vessel.goal
+        heading = -1 if vessel.heading is None else int(vessel.heading)
+        cells = astar_kernel.find_path(
+            tables.land, tables.g, tables.parent, tables.stamp, tables.searches,
+            grid.width, grid.height, sx, sy, heading, gx, gy,
+        )  # fmt: skip
+        if not len(cells):
+            raise _no_path(vessel)
+        return tuple(map(tuple, cells.tolist()))
+
+
+def _no_path(vessel: Vessel) -> NoPathError:
+    return NoPathError(
+        vessel.id,
+        f"no path from {list(vessel.start)} to {list(vessel.goal)}"
+        + ("" if vessel.heading is None else f" starting on heading {vessel.heading.name}"),
+    )
+
+
+@lru_cache(maxsize=4)
+def _tables(grid: Grid):  # type: ignore[no-untyped-def]
+    """The compiled search's tables for ``grid`` (kept for the vessels after the first)."""
+    from comcore.planning.astar_kernel import Tables
+
+    return Tables(grid.width, grid.height, grid.obstacles)
 
 
 @lru_cache(maxsize=8)

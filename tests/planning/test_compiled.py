@@ -1,20 +1,23 @@
-"""The compiled search is the Python search, move for move: the same plans, breaches and expansions.
+"""The compiled loops are the Python ones, move for move: the same paths, plans, breaches, problems
+and expansions (phase 1's A*, the space-time search, the fleet arrays, the pair judgement).
 
 Each test runs both (``compiled_switch.ENABLED`` switched) on the same input and compares.
 """
 
 import itertools
+import random
 from contextlib import contextmanager
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from comcore.model import AtGoal, Heading
+from comcore.errors import NoPathError
+from comcore.model import AtGoal, Grid, Heading, Vessel
 from comcore.model.geometry import DELTAS
 from comcore.planning import compiled as compiled_switch
 from comcore.planning import spacetime
-from comcore.planning.astar import plan_all
+from comcore.planning.astar import HeadingAStar, plan_all
 from comcore.planning.close_quarters import step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.solver import solve
@@ -170,6 +173,28 @@ def test_a_search_finds_the_same_plan_compiled(seed, side, n, land, at_goal, mod
 
     python, fast = _both(planner, me, prefix, **kw)
     assert fast == python
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, 10_000), st.integers(2, 30), st.integers(2, 30), st.sampled_from([0.0, 0.2, 0.4]))
+def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):
+    """Every path, or the same refusal, on random grids (random land walls some goals off)."""
+    rng = random.Random(seed)
+    cells = [(x, y) for x in range(width) for y in range(height)]
+    grid = Grid(width, height, obstacles=frozenset(c for c in cells if rng.random() < land))
+    water = [c for c in cells if c not in grid.obstacles] or [(0, 0)]
+    for k in range(6):
+        start, goal = rng.choice(water), rng.choice(water)
+        heading = rng.choice([None, *Heading])
+        vessel = Vessel(f"v{k}", start, goal, heading)
+        got = []
+        for on in (False, True):
+            with compiled(on):
+                try:
+                    got.append(HeadingAStar().find_path(grid, vessel))
+                except NoPathError as exc:
+                    got.append(str(exc))
+        assert got[0] == got[1]
 
 
 def _fingerprint(result):

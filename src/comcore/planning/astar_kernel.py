@@ -1,0 +1,126 @@
+"""Phase 1's heading-aware A* (:mod:`.astar`), compiled (numba): the same search, step for step.
+
+The same states (``(cell, heading)`` as ``(x + y · width) · 5 + heading``), the same order —
+``f``, then the deeper, then the order of generation, moves forward, starboard, port — and
+the same refusal of a state reached again at no lower cost, so the same path
+(``tests/planning/test_astar.py`` compares the two on random grids). The cost and parent
+tables are kept across the vessels of one grid and stamped per search instead of cleared.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["Tables", "find_path"]
+
+_DX = (0, 1, 0, -1)
+_DY = (1, 0, -1, 0)
+_FREE = 4
+
+
+class Tables:
+    """Per grid: land, and the cost, parent and stamp of every state (reused search after search)."""
+
+    def __init__(self, width: int, height: int, obstacles) -> None:  # type: ignore[no-untyped-def]
+        self.land = np.zeros(width * height, np.bool_)
+        for x, y in obstacles:
+            if 0 <= x < width and 0 <= y < height:
+                self.land[x + y * width] = True
+        states = 5 * width * height
+        self.g = np.zeros(states, np.int32)
+        self.parent = np.full(states, -1, np.int32)
+        self.stamp = np.zeros(states, np.int32)
+        self.searches = 0
+
+
+@njit(cache=True, inline="always")
+def _before(f1, g1, c1, f2, g2, c2):  # type: ignore[no-untyped-def]
+    return f1 < f2 or (f1 == f2 and (g1 < g2 or (g1 == g2 and c1 < c2)))
+
+
+@njit(cache=True)
+def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, gx, gy):  # type: ignore[no-untyped-def]
+    """The cells of the path as rows ``(x, y)`` (``(0, 2)``: no path). ``mark`` is this search's stamp:
+    a state's cost and parent count only where ``stamp`` holds it."""
+    start = (sx + sy * width) * 5 + (_FREE if heading < 0 else heading)
+    stamp[start] = mark
+    g_of[start] = 0
+    parent[start] = -1
+    cap = 1024
+    hf = np.empty(cap, np.int64)  # the heap: (f, -g, order of generation, state)
+    hg = np.empty(cap, np.int64)
+    hc = np.empty(cap, np.int64)
+    hs = np.empty(cap, np.int64)
+    hf[0], hg[0], hc[0], hs[0] = abs(gx - sx) + abs(gy - sy), 0, 0, start
+    size, counter = 1, 0
+    while size > 0:
+        neg_g, state = hg[0], hs[0]
+        size -= 1
+        if size > 0:  # the last entry to the root, sifted down
+            f, g1, c, s = hf[size], hg[size], hc[size], hs[size]
+            i = 0
+            while True:
+                k = 2 * i + 1
+                if k >= size:
+                    break
+                if k + 1 < size and _before(hf[k + 1], hg[k + 1], hc[k + 1], hf[k], hg[k], hc[k]):
+                    k += 1
+                if not _before(hf[k], hg[k], hc[k], f, g1, c):
+                    break
+                hf[i], hg[i], hc[i], hs[i] = hf[k], hg[k], hc[k], hs[k]
+                i = k
+            hf[i], hg[i], hc[i], hs[i] = f, g1, c, s
+        if -neg_g > g_of[state]:
+            continue  # reached again at a lower cost since this entry was pushed: expanded then
+        idx = state // 5
+        x, y = idx % width, idx // width
+        if x == gx and y == gy:
+            n, k = 1, state
+            while parent[k] >= 0:
+                n += 1
+                k = parent[k]
+            out = np.empty((n, 2), np.int64)
+            k = state
+            for i in range(n - 1, -1, -1):
+                out[i, 0], out[i, 1] = (k // 5) % width, (k // 5) // width
+                k = parent[k]
+            return out
+        g = -neg_g + 1
+        h = state % 5
+        for o in range(4 if h == _FREE else 3):
+            nh = o if h == _FREE else (h if o == 0 else ((h + 1) % 4 if o == 1 else (h + 3) % 4))
+            nx, ny = x + _DX[nh], y + _DY[nh]
+            if nx < 0 or ny < 0 or nx >= width or ny >= height:
+                continue
+            nidx = nx + ny * width
+            if land[nidx]:
+                continue
+            nstate = nidx * 5 + nh
+            if stamp[nstate] == mark and g_of[nstate] <= g:
+                continue
+            stamp[nstate] = mark
+            g_of[nstate] = g
+            parent[nstate] = state
+            counter += 1
+            if size == cap:
+                cap *= 2
+                hf2, hg2, hc2, hs2 = (
+                    np.empty(cap, np.int64),
+                    np.empty(cap, np.int64),
+                    np.empty(cap, np.int64),
+                    np.empty(cap, np.int64),
+                )
+                hf2[:size], hg2[:size], hc2[:size], hs2[:size] = hf[:size], hg[:size], hc[:size], hs[:size]
+                hf, hg, hc, hs = hf2, hg2, hc2, hs2
+            f, g1, c, s = g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate
+            i = size
+            while i > 0:  # sift up
+                p = (i - 1) >> 1
+                if not _before(f, g1, c, hf[p], hg[p], hc[p]):
+                    break
+                hf[i], hg[i], hc[i], hs[i] = hf[p], hg[p], hc[p], hs[p]
+                i = p
+            hf[i], hg[i], hc[i], hs[i] = f, g1, c, s
+            size += 1
+    return np.empty((0, 2), np.int64)
