@@ -243,7 +243,11 @@ def run_bench(
     import numpy  # noqa: F401
 
     import comcore.planning.solver  # noqa: F401
+    from comcore.planning import compiled
 
+    if compiled.ENABLED:  # load (the first time: compile) the compiled loops here, once: the children inherit them
+        comcore.planning.solver.solve(_paper("paper-ten-vessels")())
+    echo(f"compiled loops (numba, extra 'fast'): {'on' if compiled.ENABLED else 'off'}")
     if peers:
         try:
             import pymapf  # noqa: F401
@@ -388,6 +392,8 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
 
 
 def _markdown(rows: list[dict[str, Any]]) -> str:
+    from comcore.planning import compiled
+
     lines = [
         "# comcore bench",
         "",
@@ -401,6 +407,7 @@ def _markdown(rows: list[dict[str, Any]]) -> str:
         "",
         "## Every instance",
         "",
+        f"Compiled loops (numba, extra `fast`): {'on' if compiled.ENABLED else 'off (pure Python)'}.",
         "Times in milliseconds on this machine. The peers (pymapf) solve a **relaxed** problem: their",
         "vessels may wait anywhere, reverse, and have no heading, and their plans know nothing of COLREGs.",
         "Every peer plan is checked by comcore's validator: *conflict-free* is safety (no shared cell, no",
