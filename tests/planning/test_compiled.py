@@ -27,7 +27,7 @@ from comcore.traffic import random_scene, transit_mix, transit_scene
 from .strategies import walks
 
 pytest.importorskip("numba")
-from comcore.planning import search_kernel  # noqa: E402
+from comcore.planning import fleet_arrays, search_kernel  # noqa: E402
 from comcore.planning.fleet_arrays import arrays_of  # noqa: E402
 
 
@@ -64,12 +64,21 @@ ops = st.lists(
 )
 
 
+@pytest.mark.parametrize("min_shift", [2, 3])
 @settings(max_examples=60, deadline=None)
 @given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11))
-def test_the_arrays_answer_as_the_index_does_after_any_changes(operations, at_goal, read_after):
+def test_the_arrays_answer_as_the_index_does_after_any_changes(min_shift, operations, at_goal, read_after):
     """Kept in step change by change (read part way, so the later changes are synced, not built);
     plans reaching past the first ones' cells, off the grid's quarter too, grow the arrays."""
     index = FleetIndex(at_goal, dict.fromkeys("abcd"))
+    fleet_arrays.MIN_SHIFT, before = min_shift, fleet_arrays.MIN_SHIFT  # (zones of 8 cells too)
+    try:
+        _compare_arrays(index, operations, read_after)
+    finally:
+        fleet_arrays.MIN_SHIFT = before
+
+
+def _compare_arrays(index, operations, read_after):
     for k, (vid, path) in enumerate(operations):
         if path is None:
             if vid in index:
@@ -210,7 +219,9 @@ def _fingerprint(result):
     "scenario",
     transit_mix(12, 5, max_vessels=30)
     + [random_scene(s, width=12, height=12, vessels=25, at_goal=AtGoal.STAY) for s in range(3)]
-    + [transit_scene(s, width=9, height=9, vessels=20, land=0.1, at_goal=AtGoal.STAY) for s in range(3)],
+    + [transit_scene(s, width=9, height=9, vessels=20, land=0.1, at_goal=AtGoal.STAY) for s in range(3)]
+    + [transit_scene(s, width=128, height=128, vessels=10) for s in range(3)]  # (zones of 16 cells)
+    + [transit_scene(0, width=96, height=96, vessels=40, land=0.1)],
     ids=lambda s: s.name,
 )
 def test_a_whole_solve_is_the_same_compiled(scenario):

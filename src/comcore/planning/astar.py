@@ -89,11 +89,10 @@ class HeadingAStar:
         from comcore.planning import astar_kernel  # (numba: imported on the first search)
 
         tables = _tables(grid)
-        tables.searches += 1
         (sx, sy), (gx, gy) = vessel.start, vessel.goal
         heading = -1 if vessel.heading is None else int(vessel.heading)
         cells = astar_kernel.find_path(
-            tables.land, tables.g, tables.parent, tables.stamp, tables.searches,
+            tables.land, tables.g, tables.parent, tables.stamp, next(tables.marks),
             grid.width, grid.height, sx, sy, heading, gx, gy,
         )  # fmt: skip
         if not len(cells):

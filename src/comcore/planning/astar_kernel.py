@@ -9,6 +9,8 @@ tables are kept across the vessels of one grid and stamped per search instead of
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from numba import njit
 
@@ -31,7 +33,9 @@ class Tables:
         self.g = np.zeros(states, np.int32)
         self.parent = np.full(states, -1, np.int32)
         self.stamp = np.zeros(states, np.int32)
-        self.searches = 0
+        # One stamp per search (next() on a count is atomic: two threads never share one; and a
+        # compiled search holds the GIL, so two never interleave on these tables).
+        self.marks = itertools.count(1)
 
 
 @njit(cache=True, inline="always")

@@ -25,7 +25,12 @@ from comcore.planning.occupancy import FleetIndex
 
 __all__ = ["FleetArrays", "arrays_of", "water_of"]
 
-ZONE = 2  # zones of 2**ZONE cells a side, as the index's
+#: Zones are at least 2**MIN_SHIFT cells a side (the index's), and wider while there would be more
+#: than ZONES_PER_VESSEL of them per vessel (at least 64): the zone table, one head per zone and
+#: step, then stays within a few entries per vessel-step — memory linear in the plans, not in
+#: the grid's area times the horizon — and a zone holds about a vessel at a time either way.
+MIN_SHIFT = 2
+ZONES_PER_VESSEL = 4
 _MIRRORS: WeakKeyDictionary[FleetIndex, FleetArrays] = WeakKeyDictionary()
 
 
@@ -76,8 +81,12 @@ class FleetArrays:
             self.x0, self.y0 = min(self.x0, int(xs.min())), min(self.y0, int(ys.min()))
             x1, y1 = max(x1, int(xs.max()) + 1), max(y1, int(ys.max()) + 1)
         self.width, self.height = x1 - self.x0, y1 - self.y0
-        self.zones_x = ((self.width - 1) >> ZONE) + 1
-        self.zones = self.zones_x * (((self.height - 1) >> ZONE) + 1)
+        shift, most = MIN_SHIFT, max(64, ZONES_PER_VESSEL * len(self.ids))
+        while (((self.width - 1) >> shift) + 1) * (((self.height - 1) >> shift) + 1) > most:
+            shift += 1
+        self.shift = shift
+        self.zones_x = ((self.width - 1) >> shift) + 1
+        self.zones = self.zones_x * (((self.height - 1) >> shift) + 1)
         n = len(self.ids)
         longest = max((len(tr.path) for tr in index.tracks.values()), default=1)
         self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
@@ -147,25 +156,28 @@ class FleetArrays:
         return horizon if self.stay else min(int(self.ends[r]), horizon)
 
     def _arrays(self) -> tuple:  # type: ignore[type-arg]
-        return (self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap, self.x0, self.y0)
+        return (
+            self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap, self.x0, self.y0,
+            self.shift,
+        )  # fmt: skip
 
     def kernel_args(self) -> tuple:  # type: ignore[type-arg]
         """What the compiled search reads, in its order."""
         return (self.xs, self.ys, self.courses, self.ends, self.next, self.head)
 
-    def kernel_sizes(self) -> tuple[int, int, int, int, int, int]:
-        return (self.zones, self.zones_x, self.cap, self.horizon, self.x0, self.y0)
+    def kernel_sizes(self) -> tuple[int, int, int, int, int, int, int]:
+        return (self.zones, self.zones_x, self.cap, self.horizon, self.x0, self.y0, self.shift)
 
 
 @njit(cache=True)
 def _link_steps(arrays, r, first, last, add):  # type: ignore[no-untyped-def]
     """Enter (or take out) vessel ``r``'s entries for steps ``first..last``."""
-    xs, ys, ends, nxt, head, zones, zones_x, cap, x0, y0 = arrays
+    xs, ys, ends, nxt, head, zones, zones_x, cap, x0, y0, shift = arrays
     end = ends[r]
     for t in range(first, last + 1):
         s = t if t <= end else end
         x, y = xs[r, s], ys[r, s]
-        z = t * zones + ((y - y0) >> ZONE) * zones_x + ((x - x0) >> ZONE)
+        z = t * zones + ((y - y0) >> shift) * zones_x + ((x - x0) >> shift)
         e = r * cap + t
         if add:
             nxt[e] = head[z]

@@ -23,8 +23,6 @@ from numba import njit
 from numba.core import types
 from numba.typed import Dict
 
-from comcore.planning.fleet_arrays import ZONE
-
 __all__ = ["search", "violations"]
 
 _HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
@@ -91,9 +89,9 @@ def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t`` (a cell in the arrays' box:
     the grid's are; no check here, it costs a tenth of the search)."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon, x0, y0 = sizes
+    zones, zones_x, cap, horizon, x0, y0, shift = sizes
     tt = t if t < horizon else horizon
-    zx, zy = (x - x0) >> ZONE, (y - y0) >> ZONE
+    zx, zy = (x - x0) >> shift, (y - y0) >> shift
     e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
@@ -109,9 +107,9 @@ def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
 def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` moves from ``(nx, ny)`` to ``(x, y)`` between ``t`` and ``t + 1``."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon, x0, y0 = sizes
+    zones, zones_x, cap, horizon, x0, y0, shift = sizes
     tt = t if t < horizon else horizon
-    zx, zy = (nx - x0) >> ZONE, (ny - y0) >> ZONE
+    zx, zy = (nx - x0) >> shift, (ny - y0) >> shift
     e = head[tt * zones + zy * zones_x + zx]
     while e >= 0:
         r = e // cap
@@ -130,12 +128,12 @@ def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
     """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out`` (room for the whole
     fleet), in rank order; how many."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon, x0, y0 = sizes
+    zones, zones_x, cap, horizon, x0, y0, shift = sizes
     tt = t if t < horizon else horizon
     n = 0
     zones_y = zones // zones_x
-    for zy in range(max(0, (y - y0 - _CQ) >> ZONE), min(zones_y - 1, (y - y0 + _CQ) >> ZONE) + 1):
-        for zx in range(max(0, (x - x0 - _CQ) >> ZONE), min(zones_x - 1, (x - x0 + _CQ) >> ZONE) + 1):
+    for zy in range(max(0, (y - y0 - _CQ) >> shift), min(zones_y - 1, (y - y0 + _CQ) >> shift) + 1):
+        for zx in range(max(0, (x - x0 - _CQ) >> shift), min(zones_x - 1, (x - x0 + _CQ) >> shift) + 1):
             e = head[tt * zones + zy * zones_x + zx]
             while e >= 0:
                 r = e // cap
