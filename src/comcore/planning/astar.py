@@ -50,7 +50,7 @@ class HeadingAStar:
         gx, gy = vessel.goal
         if vessel.start == vessel.goal:
             return (vessel.start,)
-        if compiled.ENABLED:  # the same search, step for step (astar_kernel)
+        if compiled.on():  # the same search, step for step (astar_kernel)
             return self._compiled(grid, vessel)
         start = (sx + sy * width) * 5 + (_FREE if vessel.heading is None else int(vessel.heading))
         g_score = {start: 0}

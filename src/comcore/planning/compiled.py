@@ -13,10 +13,30 @@ from __future__ import annotations
 
 import importlib.util
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 
-__all__ = ["AVAILABLE", "ENABLED"]
+__all__ = ["AVAILABLE", "ENABLED", "on", "within"]
 
 #: numba is installed.
 AVAILABLE = importlib.util.find_spec("numba") is not None
 #: The compiled loops are used (read at each use: tests switch it).
 ENABLED = AVAILABLE and os.environ.get("COMCORE_PURE_PYTHON", "") != "1"
+
+_WANTED: ContextVar[bool] = ContextVar("comcore_compiled", default=True)
+
+
+def on() -> bool:
+    """Whether the loops run compiled here: :data:`ENABLED`, unless :func:`within` says not."""
+    return ENABLED and _WANTED.get()
+
+
+@contextmanager
+def within(wanted: bool) -> Iterator[None]:
+    """Run the block compiled only if ``wanted`` (and :data:`ENABLED`); per thread and task."""
+    token = _WANTED.set(wanted)
+    try:
+        yield
+    finally:
+        _WANTED.reset(token)

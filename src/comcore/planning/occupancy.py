@@ -51,8 +51,8 @@ class FleetIndex:
         self.dirty: set[str] = set()  # the vessels changed since a mirror (fleet_arrays) last read them
         self._built = False  # the horizon, visits and tabled vessels are set on the first query, then kept up to date
         # The per-step dictionaries (occ, zones): kept from the start unless the compiled loops read
-        # the plans from arrays instead (compiled.ENABLED); then made only if a Python reader asks.
-        self.keep_tables = (not compiled.ENABLED) if tables is None else tables
+        # the plans from arrays instead (compiled.on()); then made only if a Python reader asks.
+        self.keep_tables = (not compiled.on()) if tables is None else tables
         self._ready = False  # the dictionaries exist and are up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
         self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)

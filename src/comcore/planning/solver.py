@@ -26,6 +26,7 @@ from comcore.errors import ComcoreError
 from comcore.model.conflict import Path
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Node, Solution, Status, Unresolved
+from comcore.planning import compiled
 from comcore.planning.astar import PathFinder, plan_all
 from comcore.planning.collector import collector_paused
 from comcore.planning.conflicts import earliest_conflict
@@ -42,6 +43,10 @@ def default_max_iterations(n_vessels: int) -> int:
 
 
 METHODS = ("comcore", "paper")
+#: The solution list runs its loops compiled (when they are: :mod:`~comcore.planning.compiled`) for
+#: fleets of this many vessels or more; a pair of vessels is quicker in Python, where setting up
+#: the arrays costs more than the few searches and judgements save (measured: docs/bench.md).
+COMPILED_FROM = 3
 
 
 def solve(
@@ -85,7 +90,8 @@ def _solve(
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
     if method == "comcore":
-        out = repair(scenario, initial, bound, max_expansions)
+        with compiled.within(len(scenario.vessels) >= COMPILED_FROM):
+            out = repair(scenario, initial, bound, max_expansions)
         t2 = time.perf_counter()
         return _finish(
             scenario,

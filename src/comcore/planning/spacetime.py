@@ -147,7 +147,7 @@ class SpaceTimePlanner:
             own = Track(prefix, vessel.heading, self.at_goal)
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
         limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
-        if compiled.ENABLED:  # the same search, move for move (search_kernel)
+        if compiled.on():  # the same search, move for move (search_kernel)
             return self._compiled(vessel, prefix, own, course, strict, follow, after, limit, rules)
         start_eps = self._episodes_along(own, t0) if course is not None else ()
         if prefix[-1] == goal and self._goal_ok(goal, t0):

@@ -190,7 +190,7 @@ def _in_range_steps_of(
 ) -> dict[str, list[int]]:
     """``found``, with the ``steps`` at which each other vessel (but those in ``skip``) is within range
     of ``v`` on track ``tr``, appended in order (compiled if it may: :func:`search_kernel.in_range`)."""
-    if compiled.ENABLED:
+    if compiled.on():
         return _in_range_steps_compiled(index, v, tr, steps, found, skip)
     near_of = index.near_of
     for t in steps:
@@ -312,7 +312,7 @@ _RULES = ((1, "14", "starboard"), (2, "15", "ahead"), (4, "17", "stand-on"))  # 
 def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Problem | None:
     """``judge_pair(a, b, ta, tb, steps, first_only=True)[1]`` — compiled if it may
     (:func:`search_kernel.pair_problems`, the same walk)."""
-    if not compiled.ENABLED:
+    if not compiled.on():
         return judge_pair(a, b, ta, tb, steps, first_only=True)[1]
     rows = pair_rows(ta, tb, steps, first_only=True)
     if not len(rows):
@@ -339,7 +339,7 @@ def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Pro
 def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> list[Episode]:
     """The judged episodes of ``judge_pair(a, b, ta, tb, steps, first_only=False)`` that have a breach,
     each with her first breach alone (all a report of departures needs) — compiled if it may."""
-    if not compiled.ENABLED:
+    if not compiled.on():
         episodes = [ep for ep in judge_pair(a, b, ta, tb, steps, first_only=False)[0] if ep.judged and not ep.compliant]
         for ep in episodes:
             del ep.breaches[1:]
