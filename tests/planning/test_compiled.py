@@ -230,3 +230,17 @@ def test_a_whole_solve_is_the_same_compiled(scenario):
     with compiled(True):
         fast = _fingerprint(solve(scenario))
     assert fast == python
+
+
+def test_a_block_can_run_in_python_and_the_switch_comes_back():
+    with compiled(True):
+        assert compiled_switch.on()
+        with compiled_switch.within(False):
+            assert not compiled_switch.on()
+            assert FleetIndex(AtGoal.LEAVE, {}).keep_tables  # (a Python block keeps the index's tables)
+            with compiled_switch.within(True):
+                assert compiled_switch.on()
+            assert not compiled_switch.on()
+        assert compiled_switch.on() and not FleetIndex(AtGoal.LEAVE, {}).keep_tables
+    with compiled(False), compiled_switch.within(True):
+        assert not compiled_switch.on()  # (never compiled where it is switched off)

@@ -6,7 +6,9 @@ from the flat arrays of :mod:`.fleet_arrays`); the fleet index then keeps no dic
 tables of its own unless a Python reader asks for them. The compiled loops are the Python
 ones written a second time — the same answers, held equal by tests — so this switch changes
 speed only. The environment variable ``COMCORE_PURE_PYTHON=1`` switches it off; numba is
-imported on the first compiled call, not with comcore.
+imported on the first compiled call, not with comcore. A caller may also run a block in
+Python (:func:`within`): ``solve`` does so for the solution list of a two-vessel fleet,
+where setting up the arrays costs more than it saves.
 """
 
 from __future__ import annotations
