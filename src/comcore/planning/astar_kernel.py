@@ -14,6 +14,8 @@ import itertools
 import numpy as np
 from numba import njit
 
+from comcore.planning.array_heap import grown, sift_down, sift_up
+
 __all__ = ["Tables", "find_path"]
 
 _DX = (0, 1, 0, -1)
@@ -38,11 +40,6 @@ class Tables:
         self.marks = itertools.count(1)
 
 
-@njit(cache=True, inline="always")
-def _before(f1, g1, c1, f2, g2, c2):  # type: ignore[no-untyped-def]
-    return f1 < f2 or (f1 == f2 and (g1 < g2 or (g1 == g2 and c1 < c2)))
-
-
 @njit(cache=True)
 def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, gx, gy):  # type: ignore[no-untyped-def]
     """The cells of the path as rows ``(x, y)`` (``(0, 2)``: no path). ``mark`` is this search's stamp:
@@ -51,30 +48,16 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
     stamp[start] = mark
     g_of[start] = 0
     parent[start] = -1
-    cap = 1024
-    hf = np.empty(cap, np.int64)  # the heap: (f, -g, order of generation, state)
-    hg = np.empty(cap, np.int64)
-    hc = np.empty(cap, np.int64)
-    hs = np.empty(cap, np.int64)
-    hf[0], hg[0], hc[0], hs[0] = abs(gx - sx) + abs(gy - sy), 0, 0, start
+    # The heap: (f, -g, order of generation); the state of each generated entry by its order.
+    hf, hg, hc = np.empty(1024, np.int64), np.empty(1024, np.int64), np.empty(1024, np.int64)
+    state_of = np.empty(1024, np.int64)
+    hf[0], hg[0], hc[0], state_of[0] = abs(gx - sx) + abs(gy - sy), 0, 0, start
     size, counter = 1, 0
     while size > 0:
-        neg_g, state = hg[0], hs[0]
+        neg_g, state = hg[0], state_of[hc[0]]
         size -= 1
-        if size > 0:  # the last entry to the root, sifted down
-            f, g1, c, s = hf[size], hg[size], hc[size], hs[size]
-            i = 0
-            while True:
-                k = 2 * i + 1
-                if k >= size:
-                    break
-                if k + 1 < size and _before(hf[k + 1], hg[k + 1], hc[k + 1], hf[k], hg[k], hc[k]):
-                    k += 1
-                if not _before(hf[k], hg[k], hc[k], f, g1, c):
-                    break
-                hf[i], hg[i], hc[i], hs[i] = hf[k], hg[k], hc[k], hs[k]
-                i = k
-            hf[i], hg[i], hc[i], hs[i] = f, g1, c, s
+        if size > 0:
+            sift_down(hf, hg, hc, size, hf[size], hg[size], hc[size])
         if -neg_g > g_of[state]:
             continue  # reached again at a lower cost since this entry was pushed: expanded then
         idx = state // 5
@@ -107,24 +90,11 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
             g_of[nstate] = g
             parent[nstate] = state
             counter += 1
-            if size == cap:
-                cap *= 2
-                hf2, hg2, hc2, hs2 = (
-                    np.empty(cap, np.int64),
-                    np.empty(cap, np.int64),
-                    np.empty(cap, np.int64),
-                    np.empty(cap, np.int64),
-                )
-                hf2[:size], hg2[:size], hc2[:size], hs2[:size] = hf[:size], hg[:size], hc[:size], hs[:size]
-                hf, hg, hc, hs = hf2, hg2, hc2, hs2
-            f, g1, c, s = g + abs(gx - nx) + abs(gy - ny), -g, counter, nstate
-            i = size
-            while i > 0:  # sift up
-                p = (i - 1) >> 1
-                if not _before(f, g1, c, hf[p], hg[p], hc[p]):
-                    break
-                hf[i], hg[i], hc[i], hs[i] = hf[p], hg[p], hc[p], hs[p]
-                i = p
-            hf[i], hg[i], hc[i], hs[i] = f, g1, c, s
+            if counter == state_of.shape[0]:
+                state_of = grown(state_of)
+            state_of[counter] = nstate
+            if size == hf.shape[0]:
+                hf, hg, hc = grown(hf), grown(hg), grown(hc)
+            sift_up(hf, hg, hc, size, g + abs(gx - nx) + abs(gy - ny), -g, counter)
             size += 1
     return np.empty((0, 2), np.int64)

@@ -23,6 +23,8 @@ from numba import njit
 from numba.core import types
 from numba.typed import Dict
 
+from comcore.planning.array_heap import grown, sift_down, sift_up
+
 __all__ = ["search", "violations"]
 
 _HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
@@ -86,38 +88,34 @@ def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
-    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t`` (a cell in the arrays' box:
-    the grid's are; no check here, it costs a tenth of the search)."""
-    xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon, x0, y0, shift = sizes
-    tt = t if t < horizon else horizon
-    zx, zy = (x - x0) >> shift, (y - y0) >> shift
-    e = head[tt * zones + zy * zones_x + zx]
-    while e >= 0:
-        r = e // cap
-        if r != me:
-            cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
-            if cx == x and cy == y:
-                return True
-        e = nxt[e]
-    return False
+    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
+    return _there(fleet, sizes, stay, me, x, y, t, False, 0, 0)
 
 
 @njit(cache=True)
 def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` moves from ``(nx, ny)`` to ``(x, y)`` between ``t`` and ``t + 1``."""
+    return _there(fleet, sizes, stay, me, nx, ny, t, True, x, y)
+
+
+@njit(cache=True, inline="always")
+def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-untyped-def]
+    """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t`` — and, with ``then``, in
+    ``(tx, ty)`` at ``t + 1``. ``(x, y)`` is a cell of the arrays' box (the grid's are: no check
+    here, it would cost a tenth of the search)."""
     xs, ys, courses, ends, nxt, head = fleet
     zones, zones_x, cap, horizon, x0, y0, shift = sizes
     tt = t if t < horizon else horizon
-    zx, zy = (nx - x0) >> shift, (ny - y0) >> shift
-    e = head[tt * zones + zy * zones_x + zx]
+    e = head[tt * zones + ((y - y0) >> shift) * zones_x + ((x - x0) >> shift)]
     while e >= 0:
         r = e // cap
         if r != me:
             cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
-            if cx == nx and cy == ny:
+            if cx == x and cy == y:
+                if not then:
+                    return True
                 ax, ay = _cell_at(xs, ys, ends, stay, r, t + 1)
-                if ax == x and ay == y:
+                if ax == tx and ay == ty:
                     return True
         e = nxt[e]
     return False
@@ -195,9 +193,9 @@ def _room(pool, top, fleet_size):  # type: ignore[no-untyped-def]
     """``pool``, grown if it has no room for a step's episodes (one per vessel at most) after ``top``."""
     if top + fleet_size <= pool.shape[0]:
         return pool
-    grown = np.empty((max(2 * pool.shape[0], top + fleet_size), 4), np.int32)
-    grown[:top] = pool[:top]
-    return grown
+    bigger = np.empty((max(2 * pool.shape[0], top + fleet_size), 4), np.int32)
+    bigger[:top] = pool[:top]
+    return bigger
 
 
 @njit(cache=True)
@@ -309,7 +307,7 @@ def search(  # type: ignore[no-untyped-def]
         n = heap_n[0]
         size -= 1
         if size > 0:
-            _sift_down(heap_f, heap_g, heap_n, size, heap_f[size], heap_g[size], heap_n[size])
+            sift_down(heap_f, heap_g, heap_n, size, heap_f[size], heap_g[size], heap_n[size])
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
@@ -340,9 +338,9 @@ def search(  # type: ignore[no-untyped-def]
         if dup:
             continue
         if n >= chain.shape[0]:
-            grown = np.empty(max(chain.shape[0] * 2, n + 1), np.int64)
-            grown[: chain.shape[0]] = chain
-            chain = grown
+            bigger = np.empty(max(chain.shape[0] * 2, n + 1), np.int64)
+            bigger[: chain.shape[0]] = chain
+            chain = bigger
         chain[n] = first_m
         closed[hsh] = n
         expansions += 1
@@ -429,51 +427,10 @@ def search(  # type: ignore[no-untyped-def]
             if t_min - t - 1 > hh:
                 hh = t_min - t - 1
             if size == heap_f.shape[0]:
-                heap_f, heap_g, heap_n = _grown(heap_f), _grown(heap_g), _grown(heap_n)
-            _sift_up(heap_f, heap_g, heap_n, size, g + weight * hh, -g, c)
+                heap_f, heap_g, heap_n = grown(heap_f), grown(heap_g), grown(heap_n)
+            sift_up(heap_f, heap_g, heap_n, size, g + weight * hh, -g, c)
             size += 1
     return 0, np.empty((0, 2), np.int64), -1, 0, 0, expansions
-
-
-@njit(cache=True, inline="always")
-def _before(f1, g1, n1, f2, g2, n2):  # type: ignore[no-untyped-def]
-    """Tuple order of ``(f, -g, node)``, as heapq compares the Python search's entries."""
-    return f1 < f2 or (f1 == f2 and (g1 < g2 or (g1 == g2 and n1 < n2)))
-
-
-@njit(cache=True)
-def _sift_up(hf, hg, hn, i, f, g, n):  # type: ignore[no-untyped-def]
-    while i > 0:
-        p = (i - 1) >> 1
-        if not _before(f, g, n, hf[p], hg[p], hn[p]):
-            break
-        hf[i], hg[i], hn[i] = hf[p], hg[p], hn[p]
-        i = p
-    hf[i], hg[i], hn[i] = f, g, n
-
-
-@njit(cache=True)
-def _sift_down(hf, hg, hn, size, f, g, n):  # type: ignore[no-untyped-def]
-    """Put ``(f, g, n)`` at the root of the heap of ``size`` entries and sift it down."""
-    i = 0
-    while True:
-        c = 2 * i + 1
-        if c >= size:
-            break
-        if c + 1 < size and _before(hf[c + 1], hg[c + 1], hn[c + 1], hf[c], hg[c], hn[c]):
-            c += 1
-        if not _before(hf[c], hg[c], hn[c], f, g, n):
-            break
-        hf[i], hg[i], hn[i] = hf[c], hg[c], hn[c]
-        i = c
-    hf[i], hg[i], hn[i] = f, g, n
-
-
-@njit(cache=True)
-def _grown(a):  # type: ignore[no-untyped-def]
-    out = np.empty(2 * a.shape[0], a.dtype)
-    out[: a.shape[0]] = a
-    return out
 
 
 @njit(cache=True)
@@ -622,9 +579,9 @@ def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only)
             if bits and not breached:
                 breached = True
                 if n == out.shape[0]:
-                    grown = np.empty((2 * n, 6), np.int64)
-                    grown[:n] = out[:n]
-                    out = grown
+                    bigger = np.empty((2 * n, 6), np.int64)
+                    bigger[:n] = out[:n]
+                    out = bigger
                 out[n, 0], out[n, 1], out[n, 2], out[n, 3], out[n, 4], out[n, 5] = BREACH, t, start, code, bits, t
                 n += 1
                 if first_only:

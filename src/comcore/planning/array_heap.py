@@ -1,0 +1,54 @@
+"""A binary heap in three arrays, for the compiled searches: keys ``(f, g, n)`` compared as a tuple.
+
+``heapq`` on the Python searches' tuple entries pops in the order of the tuples; these pop in
+the same order (every entry's ``n`` is unique, so the order is total and the two heaps agree
+whatever their shapes). ``f`` may be a float (the space-time search) or an integer (phase 1).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["before", "sift_up", "sift_down", "grown"]
+
+
+@njit(cache=True, inline="always")
+def before(f1, g1, n1, f2, g2, n2):  # type: ignore[no-untyped-def]
+    """Tuple order of ``(f, -g, node)``, as heapq compares the Python search's entries."""
+    return f1 < f2 or (f1 == f2 and (g1 < g2 or (g1 == g2 and n1 < n2)))
+
+
+@njit(cache=True)
+def sift_up(hf, hg, hn, i, f, g, n):  # type: ignore[no-untyped-def]
+    while i > 0:
+        p = (i - 1) >> 1
+        if not before(f, g, n, hf[p], hg[p], hn[p]):
+            break
+        hf[i], hg[i], hn[i] = hf[p], hg[p], hn[p]
+        i = p
+    hf[i], hg[i], hn[i] = f, g, n
+
+
+@njit(cache=True)
+def sift_down(hf, hg, hn, size, f, g, n):  # type: ignore[no-untyped-def]
+    """Put ``(f, g, n)`` at the root of the heap of ``size`` entries and sift it down."""
+    i = 0
+    while True:
+        c = 2 * i + 1
+        if c >= size:
+            break
+        if c + 1 < size and before(hf[c + 1], hg[c + 1], hn[c + 1], hf[c], hg[c], hn[c]):
+            c += 1
+        if not before(hf[c], hg[c], hn[c], f, g, n):
+            break
+        hf[i], hg[i], hn[i] = hf[c], hg[c], hn[c]
+        i = c
+    hf[i], hg[i], hn[i] = f, g, n
+
+
+@njit(cache=True)
+def grown(a):  # type: ignore[no-untyped-def]
+    out = np.empty(2 * a.shape[0], a.dtype)
+    out[: a.shape[0]] = a
+    return out
