@@ -252,3 +252,9 @@ def test_a_search_limit_must_be_positive(tmp_path, capsys, bad):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--max-expansions" in err[0] and "positive" in err[0]
     assert not out.exists()
+
+
+def test_starting_the_cli_imports_no_numpy():
+    """The numeric libraries load on the first solve or drawing, not with every command."""
+    code = "import sys, comcore.cli; sys.exit('numpy' in sys.modules or 'numba' in sys.modules)"
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0

@@ -38,8 +38,6 @@ from collections.abc import Mapping
 from heapq import heappop, heappush
 from weakref import WeakKeyDictionary
 
-import numpy as np
-
 from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
@@ -48,7 +46,7 @@ from comcore.model.vessel import Vessel
 from comcore.planning import compiled
 from comcore.planning.close_quarters import CODE_OF_TURN, NOT_JUDGED, step_violations
 from comcore.planning.occupancy import FleetIndex
-from comcore.planning.tracks import Track
+from comcore.planning.tracks import Track, xy_arrays
 
 __all__ = ["SpaceTimePlanner", "PENALTY"]
 
@@ -65,8 +63,6 @@ _HOLD = 5
 #: water cells one step north, east, south and west of a cell (``None`` for land or off the grid).
 _WATER: WeakKeyDictionary[FleetIndex, dict[Cell, tuple[Cell | None, ...]]] = WeakKeyDictionary()
 _OPTIONS = tuple(m + (_HOLD,) for m in _MOVES)  # the moves from each course, then the hold
-_NO_EPISODES = np.empty((0, 4), np.int32)
-_NO_CELLS = np.empty(0, np.int64)
 
 Episodes = tuple[tuple[str, int, int, int], ...]  # (other vessel, code, own entry course, other's entry course)
 
@@ -266,30 +262,28 @@ class SpaceTimePlanner:
         rules: bool,
     ) -> tuple[Path, int] | None:
         """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search`."""
+        import numpy as np
+
         from comcore.planning import search_kernel  # (numba: imported on the first search)
         from comcore.planning.fleet_arrays import arrays_of, water_of
 
         fleet = arrays_of(self.index, (self.grid.width, self.grid.height))
-        rank = fleet.rank
-        me = rank[self.exclude] if self.exclude is not None else -1
+        args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
+        me = fleet.rank[self.exclude] if self.exclude is not None else -1
         t0 = len(prefix) - 1
         (sx, sy), course0 = prefix[-1], _FREE if course is None else int(course)
         if course is None:
-            eps = _NO_EPISODES
+            eps = np.empty((0, 4), np.int32)
         else:
             oxs, oys, ocourses = own.arrays()
-            args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
             eps = search_kernel.episodes_along(args, sizes, self.stay, me, oxs, oys, ocourses, t0)
         if prefix[-1] == vessel.goal and self._goal_ok(vessel.goal, t0):
             return prefix, 0
-        fx, fy = _NO_CELLS, _NO_CELLS
-        if follow is not None:
-            cells = np.asarray(follow, np.int64).reshape(-1, 2)
-            fx, fy = cells[:, 0].copy(), cells[:, 1].copy()
+        fx, fy = xy_arrays(follow if follow is not None else ())
         last_visit = float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0
         found, cells, k, npen, more, expansions = search_kernel.search(
-            fleet.kernel_args(),
-            fleet.kernel_sizes(),
+            args,
+            sizes,
             water_of(self.grid),
             self.stay,
             me,
@@ -317,11 +311,7 @@ class SpaceTimePlanner:
             return path + follow[k + 1 :], npen // PENALTY + more
         if rules:
             return path, npen // PENALTY
-        xy = np.asarray(path, np.int64)
-        args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
-        breaches = search_kernel.breaches_along(
-            args, sizes, self.stay, me, xy[:, 0].copy(), xy[:, 1].copy(), t0, course0, eps
-        )
+        breaches = search_kernel.breaches_along(args, sizes, self.stay, me, *xy_arrays(path), t0, course0, eps)
         return path, int(breaches)
 
     def _tail_clear(

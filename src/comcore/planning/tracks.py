@@ -24,7 +24,7 @@ from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
 
-__all__ = ["Track"]
+__all__ = ["Track", "xy_arrays"]
 
 _COURSE = {d: Heading(i) for d, i in HEADING_OF_DELTA.items()}
 
@@ -58,9 +58,8 @@ class Track:
         if self._arrays is None:
             import numpy as np
 
-            cells = np.asarray(self.path, np.int64).reshape(-1, 2)
             courses = np.array([-1 if c is None else int(c) for c in self.courses], np.int64)
-            self._arrays = (cells[:, 0].copy(), cells[:, 1].copy(), courses)
+            self._arrays = (*xy_arrays(self.path), courses)
         return self._arrays
 
     def cell(self, t: int) -> Cell | None:
@@ -83,3 +82,11 @@ class Track:
             if a[t] != b[t]:
                 return t
         return n
+
+
+def xy_arrays(path: Path) -> tuple:  # type: ignore[type-arg]
+    """``(xs, ys)`` of a path as contiguous numpy int64 arrays (numpy imported here, not with comcore)."""
+    import numpy as np
+
+    cells = np.asarray(path, np.int64).reshape(-1, 2)
+    return cells[:, 0].copy(), cells[:, 1].copy()

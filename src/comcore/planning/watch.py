@@ -24,8 +24,6 @@ from bisect import bisect_left
 from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
-import numpy as np
-
 from comcore.model.conflict import Conflict
 from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
@@ -314,7 +312,7 @@ def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Pro
     (:func:`search_kernel.pair_problems`, the same walk)."""
     if not compiled.on():
         return judge_pair(a, b, ta, tb, steps, first_only=True)[1]
-    rows = pair_rows(ta, tb, steps, first_only=True)
+    rows = _pair_rows(ta, tb, steps, first_only=True)
     if not len(rows):
         return None
     kind, t, start, code, bits, _ = rows[0].tolist()
@@ -345,7 +343,7 @@ def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> li
             del ep.breaches[1:]
         return episodes
     out = []
-    for _, t, start, code, bits, end in pair_rows(ta, tb, steps, first_only=False).tolist():
+    for _, t, start, code, bits, end in _pair_rows(ta, tb, steps, first_only=False).tolist():
         ep = new_episode(a, b, start, code)
         ep.end = end
         _, rule, what = next(r for r in _RULES if bits & r[0])
@@ -354,7 +352,9 @@ def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> li
     return out
 
 
-def pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
+def _pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
+    import numpy as np
+
     from comcore.planning import search_kernel  # (numba: imported on first use)
 
     xa, ya, ca = ta.arrays()
