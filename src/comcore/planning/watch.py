@@ -25,6 +25,7 @@ from collections.abc import Iterable, Mapping, Set
 from heapq import heappop, heappush
 
 from comcore.model.conflict import Conflict
+from comcore.model.geometry import Cell
 from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
 from comcore.planning.occupancy import FleetIndex
@@ -321,17 +322,30 @@ def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Pro
     ca, cb = ta.cell(t), tb.cell(t)
     assert ca is not None and cb is not None
     if kind == VERTEX:
-        c = Conflict.vertex(t, ca, a, b)
-        return Problem((c.key[0], 0, a, b), t, ca, (a, b), c.kind.value, conflict=c)
+        return _vertex_problem(a, b, t, ca)
     if kind == BREACH:
         ep = new_episode(a, b, start, code)
         ep.end = t
         ep.breaches = [(t, rule, what) for bit, rule, what in _RULES if bits & bit]
-        _, rule, what = ep.breaches[0]
-        cell = ta.path[min(t, ta.end)]
-        return Problem((2 * t, 1, a, b), t, cell, (a, b), "close-quarters", episode=ep, rule=rule, what=what)
+        return _breach_problem(a, b, t, ta, ep, *ep.breaches[0][1:])
+    return _swap_problem(a, b, t, ca, cb)
+
+
+def _vertex_problem(a: str, b: str, t: int, cell: Cell) -> Problem:
+    c = Conflict.vertex(t, cell, a, b)
+    return Problem((c.key[0], 0, a, b), t, cell, (a, b), c.kind.value, conflict=c)
+
+
+def _swap_problem(a: str, b: str, t: int, ca: Cell, cb: Cell) -> Problem:
     c = Conflict.swap(t, a, ca, b, cb)
     return Problem((c.key[0], 0, a, b), t, c.cell, (a, b), c.kind.value, conflict=c)
+
+
+def _breach_problem(a: str, b: str, t: int, ta: Track, ep: Episode, rule: str, what: str) -> Problem:
+    """A close-quarters breach at ``t`` in episode ``ep``, placed at ``a``'s cell."""
+    return Problem(
+        (2 * t, 1, a, b), t, ta.path[min(t, ta.end)], (a, b), "close-quarters", episode=ep, rule=rule, what=what
+    )
 
 
 def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> list[Episode]:
@@ -378,8 +392,7 @@ def judge_pair(
         ca, cb = ta.cell(t), tb.cell(t)
         assert ca is not None and cb is not None
         if ca == cb and first is None:
-            c = Conflict.vertex(t, ca, a, b)
-            first = Problem((c.key[0], 0, a, b), t, ca, (a, b), c.kind.value, conflict=c)
+            first = _vertex_problem(a, b, t, ca)
             if first_only:
                 return episodes, first
         entry = t != prev_t + 1
@@ -399,15 +412,12 @@ def judge_pair(
             for rule, what in found:
                 ep.breaches.append((t, rule, what))
             if found and first is None:
-                rule, what = found[0]
-                cell = ta.path[min(t, ta.end)]
-                first = Problem((2 * t, 1, a, b), t, cell, (a, b), "close-quarters", episode=ep, rule=rule, what=what)
+                first = _breach_problem(a, b, t, ta, ep, *found[0])
                 if first_only:
                     return episodes, first
         na, nb = ta.cell(t + 1), tb.cell(t + 1)
         if first is None and na is not None and na != ca and na == cb and nb == ca:
-            c = Conflict.swap(t, a, ca, b, cb)
-            first = Problem((c.key[0], 0, a, b), t, c.cell, (a, b), c.kind.value, conflict=c)
+            first = _swap_problem(a, b, t, ca, cb)
             if first_only:
                 return episodes, first
     return episodes, first
