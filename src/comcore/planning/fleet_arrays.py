@@ -125,14 +125,14 @@ class FleetArrays:
         for vid in dirty:
             r = self.rank[vid]
             if self.ends[r] >= 0:
-                _link_steps(self._arrays(), r, 0, self._last_step(r, self.horizon), False)
+                _link_steps(self.kernel_args(), self.kernel_sizes(), r, 0, self._last_step(r, self.horizon), False)
                 self.ends[r] = -1
         if index.horizon > self.horizon:
             old, self.horizon = self.horizon, index.horizon
             if self.stay:  # the moored vessels' entries for the new steps
                 for r in range(len(self.ids)):
                     if self.ends[r] >= 0:
-                        _link_steps(self._arrays(), r, old + 1, self.horizon, True)
+                        _link_steps(self.kernel_args(), self.kernel_sizes(), r, old + 1, self.horizon, True)
         for vid in dirty:
             if vid in index.tracks:
                 self._enter(vid)
@@ -145,7 +145,7 @@ class FleetArrays:
         self.ys[r, : end + 1] = ys
         self.courses[r, : end + 1] = courses
         self.ends[r] = end
-        _link_steps(self._arrays(), r, 0, self._last_step(r, self.horizon), True)
+        _link_steps(self.kernel_args(), self.kernel_sizes(), r, 0, self._last_step(r, self.horizon), True)
 
     def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
         xs, ys, _ = track.arrays()
@@ -154,12 +154,6 @@ class FleetArrays:
 
     def _last_step(self, r: int, horizon: int) -> int:
         return horizon if self.stay else min(int(self.ends[r]), horizon)
-
-    def _arrays(self) -> tuple:  # type: ignore[type-arg]
-        return (
-            self.xs, self.ys, self.ends, self.next, self.head, self.zones, self.zones_x, self.cap, self.x0, self.y0,
-            self.shift,
-        )  # fmt: skip
 
     def kernel_args(self) -> tuple:  # type: ignore[type-arg]
         """What the compiled search reads, in its order."""
@@ -170,14 +164,14 @@ class FleetArrays:
 
 
 @njit(cache=True)
-def _link_steps(arrays, r, first, last, add):  # type: ignore[no-untyped-def]
+def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-def]
     """Enter (or take out) vessel ``r``'s entries for steps ``first..last``."""
-    xs, ys, ends, nxt, head, zones, zones_x, cap, x0, y0, shift = arrays
+    xs, ys, courses, ends, nxt, head = fleet
+    cap = sizes[2]
     end = ends[r]
     for t in range(first, last + 1):
         s = t if t <= end else end
-        x, y = xs[r, s], ys[r, s]
-        z = t * zones + ((y - y0) >> shift) * zones_x + ((x - x0) >> shift)
+        z = zone_of(sizes, xs[r, s], ys[r, s], t)
         e = r * cap + t
         if add:
             nxt[e] = head[z]
@@ -191,3 +185,10 @@ def _link_steps(arrays, r, first, last, add):  # type: ignore[no-untyped-def]
                     p = nxt[p]
                 nxt[p] = nxt[e]
             nxt[e] = -1
+
+
+@njit(cache=True, inline="always")
+def zone_of(sizes, x, y, t):  # type: ignore[no-untyped-def]
+    """The head of the list of cell ``(x, y)``'s zone at stored step ``t`` (``kernel_sizes``)."""
+    zones, zones_x, cap, horizon, x0, y0, shift = sizes
+    return t * zones + ((y - y0) >> shift) * zones_x + ((x - x0) >> shift)

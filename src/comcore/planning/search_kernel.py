@@ -24,6 +24,7 @@ from numba.core import types
 from numba.typed import Dict
 
 from comcore.planning.array_heap import grown, sift_down, sift_up
+from comcore.planning.fleet_arrays import zone_of
 
 __all__ = ["search", "violations"]
 
@@ -86,6 +87,17 @@ def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
     return _GONE, _GONE
 
 
+@njit(cache=True, inline="always")
+def _at(xs, ys, end, stay, t):  # type: ignore[no-untyped-def]
+    """:func:`_cell_at` for one plan's own arrays (a row of the fleet's would be a slice per call in
+    the search's hot path, so the rule is written for both)."""
+    if t <= end:
+        return xs[t], ys[t]
+    if stay:
+        return xs[end], ys[end]
+    return _GONE, _GONE
+
+
 @njit(cache=True)
 def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
@@ -104,9 +116,9 @@ def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-un
     ``(tx, ty)`` at ``t + 1``. ``(x, y)`` is a cell of the arrays' box (the grid's are: no check
     here, it would cost a tenth of the search)."""
     xs, ys, courses, ends, nxt, head = fleet
-    zones, zones_x, cap, horizon, x0, y0, shift = sizes
+    cap, horizon = sizes[2], sizes[3]
     tt = t if t < horizon else horizon
-    e = head[tt * zones + ((y - y0) >> shift) * zones_x + ((x - x0) >> shift)]
+    e = head[zone_of(sizes, x, y, tt)]
     while e >= 0:
         r = e // cap
         if r != me:
@@ -507,12 +519,9 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
     out_t = np.empty(256, np.int64)
     n = 0
     for t in range(first, last + 1):
-        if t <= own_end:
-            x, y = oxs[t], oys[t]
-        elif stay:
-            x, y = oxs[own_end], oys[own_end]
-        else:
-            continue
+        x, y = _at(oxs, oys, own_end, stay, t)
+        if x == _GONE:
+            continue  # she has left
         m = _near(fleet, sizes, stay, me, x, y, t, near)
         if n + m > out_w.shape[0]:
             size = max(2 * out_w.shape[0], n + m)
@@ -526,15 +535,6 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
 
 
 NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
-
-
-@njit(cache=True, inline="always")
-def _at(xs, ys, end, stay, t):  # type: ignore[no-untyped-def]
-    if t <= end:
-        return xs[t], ys[t]
-    if stay:
-        return xs[end], ys[end]
-    return _GONE, _GONE
 
 
 @njit(cache=True)
