@@ -21,13 +21,21 @@ from comcore.planning.astar import HeadingAStar, plan_all
 from comcore.planning.close_quarters import step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.solver import solve
-from comcore.planning.watch import first_breaches, first_problem, in_range_steps
+from comcore.planning.tracks import Track, courses_of, xy_arrays
+from comcore.planning.watch import (
+    ProblemWatch,
+    _first_look_compiled,
+    _problem_of_row,
+    first_breaches,
+    first_problem,
+    in_range_steps,
+)
 from comcore.traffic import random_scene, transit_mix, transit_scene
 
 from .strategies import walks
 
 pytest.importorskip("numba")
-from comcore.planning import fleet_arrays, search_kernel  # noqa: E402
+from comcore.planning import fleet_arrays, look_kernel, search_kernel  # noqa: E402
 from comcore.planning.fleet_arrays import arrays_of  # noqa: E402
 
 
@@ -126,6 +134,79 @@ def test_a_pair_is_judged_the_same_compiled(fleet, at_goal, courses):
                 breaches = first_breaches(a, b, tracks[a], tracks[b], steps)
             got[on] = (repr(problem), [repr(e) for e in breaches])
         assert got[True] == got[False]
+
+
+headings_or_none = st.sampled_from([None, *Heading])
+
+
+@settings(max_examples=300, deadline=None)
+@given(walks(12), headings_or_none)
+def test_the_courses_are_worked_out_the_same_compiled(path, heading):
+    """The courses kernel (what compiled tracks read) against ``courses_of``."""
+    want = [-1 if c is None else int(c) for c in courses_of(path, heading)]
+    xs, ys = xy_arrays(path)
+    assert look_kernel.courses(xs, ys, -1 if heading is None else int(heading)).tolist() == want
+
+
+def test_a_track_with_a_jump_raises_compiled_as_in_python():
+    track = Track(((0, 0), (1, 0), (3, 0)), Heading.E, AtGoal.LEAVE)
+    with pytest.raises(ValueError, match="not a 4-neighbour"):
+        track.arrays()
+    with pytest.raises(ValueError, match="not a 4-neighbour"):
+        ProblemWatch(FleetIndex(AtGoal.LEAVE, {}, {"a": ((0, 0), (2, 0)), "b": ((5, 5),)}, tables=False))
+
+
+big_fleets = st.dictionaries(
+    st.sampled_from("abcdefgh"),
+    st.tuples(walks(12), st.integers(0, 3), st.integers(0, 3)).map(
+        lambda w: tuple((x + 4 * w[1], y + 4 * w[2]) for x, y in w[0])  # (spread over zones of 4 cells)
+    ),
+    min_size=2,
+    max_size=8,
+)
+
+
+def _look(tracks, stay):
+    """The watch's first look in Python: each pair's steps and first problem."""
+    return {
+        pair: (steps, repr(first_problem(*pair, tracks[pair[0]], tracks[pair[1]], steps)))
+        for pair, steps in in_range_steps(tracks, stay).items()
+    }
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    big_fleets,
+    st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]),
+    st.dictionaries(st.sampled_from("abcdefgh"), headings_or_none),
+)
+def test_the_first_look_at_a_fleet_is_the_same_compiled(fleet, at_goal, headings):
+    """Pairs in range, their steps and their first problems: one compiled look for the fleet against
+    the vectorised (or plain) look and the per-pair judgement."""
+    index = FleetIndex(at_goal, headings, fleet)
+    with compiled(False):
+        want = _look(index.tracks, index.stay)
+    fresh = FleetIndex(at_goal, headings, fleet)  # (tracks with no arrays yet: the look makes them)
+    got = {pair: (steps, repr(_problem_of_row(*pair, fresh.tracks[pair[0]], fresh.tracks[pair[1]], row)))
+           for pair, steps, row in _first_look_compiled(fresh.tracks, fresh.stay)}  # fmt: skip
+    assert got == want
+    for v, tr in fresh.tracks.items():  # and the tracks took views with the right courses
+        assert look_kernel.course_array(courses_of(tr.path, headings.get(v))).tolist() == tr.arrays()[2].tolist()
+
+
+@pytest.mark.parametrize("side, n", [(256, 10), (64, 50), (32, 100), (128, 200)])
+def test_the_watch_starts_the_same_compiled_on_real_traffic(side, n):
+    """Wide zones (few vessels on a large grid) and crowds: the watch's pairs and problems."""
+    sc = transit_scene(3, width=side, height=side, vessels=n)
+    paths = plan_all(sc.grid, sc.vessels)
+    headings = {v.id: v.heading for v in sc.vessels}
+    got = {}
+    for on in (False, True):
+        with compiled(on):
+            watch = ProblemWatch(FleetIndex(sc.at_goal, headings, paths))
+        got[on] = (watch.steps, {p: repr(b) for p, b in watch.best.items()})
+    assert got[True] == got[False]
+    assert got[True][0]  # (pairs in range: the look was put to work)
 
 
 def _both(planner_of, vessel, prefix, **kw):

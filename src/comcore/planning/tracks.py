@@ -20,47 +20,60 @@ plan the same way.
 
 from __future__ import annotations
 
+from itertools import chain
+
 from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
 
-__all__ = ["Track", "xy_arrays"]
+__all__ = ["Track", "courses_of", "xy_arrays"]
 
 _COURSE = {d: Heading(i) for d, i in HEADING_OF_DELTA.items()}
 
 
 class Track:
-    """Per-step lookups on one path (precomputed: O(1) each)."""
+    """Per-step lookups on one path (O(1) each; the courses worked out on first use)."""
 
-    __slots__ = ("path", "stay", "courses", "end", "_arrays")
+    __slots__ = ("path", "stay", "heading", "end", "_courses", "_arrays")
 
     def __init__(self, path: Path, heading: Heading | None, at_goal: AtGoal) -> None:
         self.path = path
         self.stay = at_goal is AtGoal.STAY
+        self.heading = heading
         self.end = len(path) - 1
-        courses: list[Heading | None] = []
-        cur = heading
-        px, py = path[0]
-        for x, y in path:
-            if x != px or y != py:
-                course = _COURSE.get((x - px, y - py))
-                cur = course if course is not None else Heading.between((px, py), (x, y))  # (raises)
-                if heading is None and courses and courses[0] is None:
-                    courses = [cur] * len(courses)  # before the first move: the first move's course
-                px, py = x, y
-            courses.append(cur)
-        self.courses = courses
+        # Both made when first read: a compiled solve reads the arrays alone (made by a kernel), a
+        # Python one the list, and most tracks of a calm fleet are never asked for either.
+        self._courses: list[Heading | None] | None = None
         self._arrays: tuple | None = None  # type: ignore[type-arg]
+
+    @property
+    def courses(self) -> list[Heading | None]:
+        """The course at each step of the path (see the module docstring)."""
+        if self._courses is None:
+            self._courses = courses_of(self.path, self.heading)
+        return self._courses
 
     def arrays(self) -> tuple:  # type: ignore[type-arg]
         """``(xs, ys, courses)`` as numpy int64 arrays, a course ``-1`` where it is ``None`` (made once:
-        what the compiled loops read)."""
+        what the compiled loops read; the courses by :func:`look_kernel.courses`, the same rule)."""
         if self._arrays is None:
-            import numpy as np
-
-            courses = np.array([-1 if c is None else int(c) for c in self.courses], np.int64)
-            self._arrays = (*xy_arrays(self.path), courses)
+            self.adopt(*xy_arrays(self.path))
+        assert self._arrays is not None
         return self._arrays
+
+    def adopt(self, xs, ys, courses=None) -> None:  # type: ignore[no-untyped-def]
+        """Take ``xs, ys`` (this path's cells as int64 arrays, a view of a fleet's arrays, say) and
+        their ``courses`` (worked out from them if not given) as :meth:`arrays`."""
+        if courses is None:
+            from comcore.planning import look_kernel  # (numba: imported on first use)
+
+            if self._courses is not None:
+                courses = look_kernel.course_array(self._courses)
+            else:
+                courses = look_kernel.courses(xs, ys, -1 if self.heading is None else int(self.heading))
+                if len(xs) and courses[0] == look_kernel.BAD_MOVE:
+                    self.courses  # noqa: B018 (not a move of one cell: raises, as the list would)
+        self._arrays = (xs, ys, courses)
 
     def cell(self, t: int) -> Cell | None:
         if t <= self.end:
@@ -68,7 +81,8 @@ class Track:
         return self.path[-1] if self.stay else None
 
     def course(self, t: int) -> Heading | None:
-        return self.courses[min(t, self.end)]
+        courses = self._courses if self._courses is not None else self.courses
+        return courses[t if t < self.end else self.end]
 
     def under_way(self, t: int) -> bool:
         return 0 < self.end and t <= self.end
@@ -84,9 +98,26 @@ class Track:
         return n
 
 
+def courses_of(path: Path, heading: Heading | None) -> list[Heading | None]:
+    """The course at each step of ``path`` from ``heading`` (the module docstring's rule); raises
+    ``ValueError`` on a move that is not to a 4-neighbour."""
+    courses: list[Heading | None] = []
+    cur = heading
+    px, py = path[0]
+    for x, y in path:
+        if x != px or y != py:
+            course = _COURSE.get((x - px, y - py))
+            cur = course if course is not None else Heading.between((px, py), (x, y))  # (raises)
+            if heading is None and courses and courses[0] is None:
+                courses = [cur] * len(courses)  # before the first move: the first move's course
+            px, py = x, y
+        courses.append(cur)
+    return courses
+
+
 def xy_arrays(path: Path) -> tuple:  # type: ignore[type-arg]
     """``(xs, ys)`` of a path as contiguous numpy int64 arrays (numpy imported here, not with comcore)."""
     import numpy as np
 
-    cells = np.asarray(path, np.int64).reshape(-1, 2)
-    return cells[:, 0].copy(), cells[:, 1].copy()
+    flat = np.fromiter(chain.from_iterable(path), np.int64, 2 * len(path))
+    return flat[0::2].copy(), flat[1::2].copy()

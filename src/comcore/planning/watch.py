@@ -21,8 +21,9 @@ that step's vertex conflict comes before every breach from it on.
 from __future__ import annotations
 
 from bisect import bisect_left
-from collections.abc import Iterable, Mapping, Set
+from collections.abc import Iterable, Iterator, Mapping, Set
 from heapq import heappop, heappush
+from itertools import chain
 
 from comcore.model.conflict import Conflict
 from comcore.model.geometry import Cell
@@ -50,8 +51,12 @@ class ProblemWatch:
         self.best: dict[Pair, Problem] = {}
         self._version: dict[Pair, int] = {}
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
-        # The first look at the whole fleet is vectorised (and needs none of the index's
-        # tables, which a plan without conflicts never builds); changes then use the tables.
+        # The first look at the whole fleet is vectorised or compiled (and needs none of the
+        # index's tables, which a plan without conflicts never builds); changes then use them.
+        if compiled.on() and len(index.tracks) > 1:
+            for pair, steps, row in _first_look_compiled(index.tracks, index.stay):
+                self._record(pair, steps, row)
+            return
         for pair, steps in in_range_steps(index.tracks, index.stay).items():
             self._record(pair, steps)
 
@@ -170,7 +175,9 @@ class ProblemWatch:
         for w, steps in found.items():
             self._record((v, w) if v < w else (w, v), steps)
 
-    def _record(self, pair: Pair, steps: list[int]) -> None:
+    def _record(self, pair: Pair, steps: list[int], row: list[int] | None = None) -> None:
+        """Enter ``pair`` with its in-range ``steps`` and its first problem (judged here, unless
+        ``row``: the compiled judgement's, :func:`search_kernel.pair_problems`)."""
         a, b = pair
         tracks = self.index.tracks
         self.partners[a].add(b)
@@ -178,7 +185,10 @@ class ProblemWatch:
         self.steps[pair] = steps
         version = self._version.get(pair, 0) + 1
         self._version[pair] = version
-        problem = first_problem(a, b, tracks[a], tracks[b], steps)
+        if row is None:
+            problem = first_problem(a, b, tracks[a], tracks[b], steps)
+        else:
+            problem = _problem_of_row(a, b, tracks[a], tracks[b], row)
         if problem is not None:
             self.best[pair] = problem
             heappush(self._heap, (_order(problem), pair, version))
@@ -231,6 +241,38 @@ def _in_range_steps_compiled(
         if wid not in skip:
             found.setdefault(wid, []).append(t)
     return found
+
+
+def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tuple[Pair, list[int], list[int]]]:
+    """Every pair within range at some step, with its steps and its first problem's row — the
+    answers of :func:`in_range_steps` and :func:`first_problem`, from :mod:`.look_kernel` in three
+    calls for the fleet. The tracks that had no arrays take views of the fleet's."""
+    import numpy as np
+
+    from comcore.planning import look_kernel  # (numba: imported on first use)
+
+    ids = sorted(tracks)
+    fleet = [tracks[v] for v in ids]
+    offsets = np.zeros(len(ids) + 1, np.int64)
+    np.cumsum([len(tr.path) for tr in fleet], out=offsets[1:])
+    total = int(offsets[-1])
+    flat = np.fromiter(chain.from_iterable(chain.from_iterable(tr.path for tr in fleet)), np.int64, 2 * total)
+    xs, ys = flat[0::2].copy(), flat[1::2].copy()
+    headings = np.array([-1 if tr.heading is None else int(tr.heading) for tr in fleet], np.int64)
+    cs, bad = look_kernel.fleet_courses(xs, ys, offsets, headings)
+    if bad.any():
+        for tr in fleet:
+            tr.courses  # noqa: B018 (a move that is not to a 4-neighbour: raises, as the Python look would)
+    bounds = offsets.tolist()
+    for tr, lo, hi in zip(fleet, bounds, bounds[1:], strict=False):
+        if tr._arrays is None:
+            tr.adopt(xs[lo:hi], ys[lo:hi], cs[lo:hi])
+    last = max(tr.end for tr in fleet) + 1
+    pa, pb, cuts, ts = look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
+    rows = look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
+    steps, at = ts.tolist(), cuts.tolist()
+    for k, (a, b, row) in enumerate(zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True)):
+        yield (ids[a], ids[b]), steps[at[k] : at[k + 1]], row
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
@@ -314,11 +356,16 @@ def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Pro
     if not compiled.on():
         return judge_pair(a, b, ta, tb, steps, first_only=True)[1]
     rows = _pair_rows(ta, tb, steps, first_only=True)
-    if not len(rows):
-        return None
-    kind, t, start, code, bits, _ = rows[0].tolist()
-    from comcore.planning.search_kernel import BREACH, VERTEX
+    return _problem_of_row(a, b, ta, tb, rows[0].tolist()) if len(rows) else None
 
+
+def _problem_of_row(a: str, b: str, ta: Track, tb: Track, row: list[int]) -> Problem | None:
+    """The problem of a row of :func:`search_kernel.pair_problems` (``None`` for ``NO_PROBLEM``)."""
+    from comcore.planning.search_kernel import BREACH, NO_PROBLEM, VERTEX
+
+    kind, t, start, code, bits, _ = row
+    if kind == NO_PROBLEM:
+        return None
     ca, cb = ta.cell(t), tb.cell(t)
     assert ca is not None and cb is not None
     if kind == VERTEX:

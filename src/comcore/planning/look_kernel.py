@@ -1,0 +1,175 @@
+"""The problem watch's first look at a whole fleet, compiled (numba): one call, not one per pair.
+
+:class:`~comcore.planning.watch.ProblemWatch` starts from every pair of vessels that comes
+within close-quarters range, with the steps at which it does, and each pair's first
+problem. In Python that look is a vectorised sweep (or plain loops for a small fleet) and
+a judgement per pair; compiled it is three kernels over the fleet's plans laid end to end
+(``xs``, ``ys``, vessel ``r``'s cells at ``offsets[r]:offsets[r + 1]``, vessels by rank):
+
+- :func:`fleet_courses`: every plan's courses (:func:`~comcore.planning.tracks.courses_of`'s
+  rule, written again — the tests hold the two equal);
+- :func:`fleet_in_range`: per step, each vessel into a zone of at least 4 × 4 cells and matched
+  with the vessels already entered in the 3 × 3 zones around hers (the close-quarters range is 2
+  cells, so no pair is missed and each is found once a step), the pairs then sorted, their
+  steps ascending — the answer of :func:`~comcore.planning.watch.in_range_steps`;
+- :func:`fleet_first_problems`: :func:`~comcore.planning.search_kernel.pair_problems` on each
+  pair's steps.
+
+The work is the fleet's vessel-steps times the few vessels in a neighbourhood — a calm fleet's
+look costs about what reading its plans does, which is what lets the solution list of a
+conflict-free plan cost less than planning it (issue 5's sparse target).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from comcore.planning.search_kernel import _CQ, pair_problems
+
+__all__ = ["BAD_MOVE", "course_array", "courses", "fleet_courses", "fleet_first_problems", "fleet_in_range"]
+
+#: ``courses(...)[0]`` when the plan has a move that is not to a 4-neighbour (``Track`` raises then).
+BAD_MOVE = -2
+
+
+def course_array(courses: list) -> np.ndarray:  # type: ignore[type-arg]
+    """A list of courses (``Heading`` or ``None``) as the kernels' int64 array, ``-1`` for ``None``."""
+    return np.array([-1 if c is None else int(c) for c in courses], np.int64)
+
+
+@njit(cache=True)
+def courses(xs, ys, heading):  # type: ignore[no-untyped-def]
+    """The course at each step of the plan ``xs, ys`` (``courses_of``): the last move's heading,
+    ``heading`` before the first move (``-1``, none: the first move's), ``-1`` throughout a plan
+    with no move and no heading; ``[BAD_MOVE, ...]`` if a move is not to a 4-neighbour."""
+    n = xs.shape[0]
+    out = np.empty(n, np.int64)
+    cur = heading
+    for i in range(n):
+        if i and (xs[i] != xs[i - 1] or ys[i] != ys[i - 1]):
+            dx, dy = xs[i] - xs[i - 1], ys[i] - ys[i - 1]
+            if dx == 0 and dy == 1:
+                c = 0
+            elif dx == 1 and dy == 0:
+                c = 1
+            elif dx == 0 and dy == -1:
+                c = 2
+            elif dx == -1 and dy == 0:
+                c = 3
+            else:
+                out[0] = BAD_MOVE
+                return out
+            if cur < 0:
+                out[:i] = c  # before the first move: the first move's course
+            cur = c
+        out[i] = cur
+    return out
+
+
+@njit(cache=True)
+def fleet_courses(xs, ys, offsets, headings):  # type: ignore[no-untyped-def]
+    """:func:`courses` of every plan, laid end to end as ``xs``; ``bad[r]`` if plan ``r`` has a bad move."""
+    out = np.empty(xs.shape[0], np.int64)
+    bad = np.zeros(offsets.shape[0] - 1, np.bool_)
+    for r in range(offsets.shape[0] - 1):
+        lo, hi = offsets[r], offsets[r + 1]
+        cs = courses(xs[lo:hi], ys[lo:hi], headings[r])
+        out[lo:hi] = cs
+        bad[r] = hi > lo and cs[0] == BAD_MOVE
+    return out, bad
+
+
+@njit(cache=True)
+def fleet_in_range(xs, ys, offsets, stay, last):  # type: ignore[no-untyped-def]
+    """Every pair of vessels ``a < b`` (ranks) within close-quarters range at some step ``0..last``:
+    ``(pa, pb, cuts, ts)``, pair ``k`` being ``(pa[k], pb[k])`` at steps ``ts[cuts[k]:cuts[k + 1]]``
+    (ascending), pairs in order. After her last step a vessel is moored on it (``stay``) or gone."""
+    n = offsets.shape[0] - 1
+    cap = max(1024, 4 * n)
+    found = np.empty((3, cap), np.int64)
+    m = _pairs_by_step(xs, ys, offsets, stay, last, found)
+    if m > cap:  # (a second pass with room for all: the arrays are not grown inside the loop)
+        found = np.empty((3, m), np.int64)
+        _pairs_by_step(xs, ys, offsets, stay, last, found)
+    key = found[0, :m] * n + found[1, :m]
+    order = np.argsort(key, kind="mergesort")  # (stable: each pair's steps stay ascending)
+    ts = found[2, :m][order]
+    key = key[order]
+    cuts = np.empty(m + 1, np.int64)
+    pairs = 0
+    for q in range(m):
+        if q == 0 or key[q] != key[q - 1]:
+            cuts[pairs] = q
+            pairs += 1
+    cuts[pairs] = m
+    pa, pb = np.empty(pairs, np.int64), np.empty(pairs, np.int64)
+    for p in range(pairs):
+        pa[p], pb[p] = key[cuts[p]] // n, key[cuts[p]] % n
+    return pa, pb, cuts[: pairs + 1].copy(), ts
+
+
+@njit(cache=True)
+def _pairs_by_step(xs, ys, offsets, stay, last, found):  # type: ignore[no-untyped-def]
+    """The pairs within range, step by step: ``(a, b, t)`` into the columns of ``found`` while there
+    is room; returns how many there are (all of them counted)."""
+    n = offsets.shape[0] - 1
+    cap = found.shape[1]
+    x0, y0 = xs.min(), ys.min()
+    width, height = xs.max() - x0 + 1, ys.max() - y0 + 1
+    shift, most = 2, max(64, 4 * n)  # zones as fleet_arrays sizes them: a few per vessel at most
+    while (((width - 1) >> shift) + 1) * (((height - 1) >> shift) + 1) > most:
+        shift += 1
+    zx, zy = ((width - 1) >> shift) + 1, ((height - 1) >> shift) + 1
+    head = np.full(zx * zy, -1, np.int64)
+    stamp = np.full(zx * zy, -1, np.int64)  # the step a zone's list is of (older lists are empty)
+    nxt = np.empty(n, np.int64)
+    cx, cy = np.empty(n, np.int64), np.empty(n, np.int64)
+    m = 0
+    for t in range(last + 1):
+        for i in range(n):
+            lo, hi = offsets[i], offsets[i + 1]
+            if lo + t < hi:
+                k = lo + t
+            elif stay:
+                k = hi - 1
+            else:
+                continue  # she has left
+            x, y = xs[k], ys[k]
+            cx[i], cy[i] = x, y
+            gx, gy = (x - x0) >> shift, (y - y0) >> shift
+            for qy in range(max(gy - 1, 0), min(gy + 1, zy - 1) + 1):
+                for qx in range(max(gx - 1, 0), min(gx + 1, zx - 1) + 1):
+                    z = qy * zx + qx
+                    if stamp[z] != t:
+                        continue
+                    j = head[z]
+                    while j >= 0:
+                        if abs(cx[j] - x) <= _CQ and abs(cy[j] - y) <= _CQ:
+                            if m < cap:
+                                found[0, m], found[1, m], found[2, m] = j, i, t
+                            m += 1
+                        j = nxt[j]
+            z = gy * zx + gx
+            if stamp[z] != t:
+                stamp[z], head[z] = t, -1
+            nxt[i], head[z] = head[z], i
+    return m
+
+
+@njit(cache=True)
+def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: ignore[no-untyped-def]
+    """Each pair's first problem (``pair_problems``' row: kind, t, episode start, code, bits, end;
+    kind ``NO_PROBLEM``, 0, for none) over its in-range steps from :func:`fleet_in_range`."""
+    out = np.zeros((pa.shape[0], 6), np.int64)
+    for k in range(pa.shape[0]):
+        a, b = pa[k], pb[k]
+        la, ha, lb, hb = offsets[a], offsets[a + 1], offsets[b], offsets[b + 1]
+        rows = pair_problems(
+            xs[la:ha], ys[la:ha], cs[la:ha], ha - la - 1,
+            xs[lb:hb], ys[lb:hb], cs[lb:hb], hb - lb - 1,
+            stay, ts[cuts[k] : cuts[k + 1]], True,
+        )  # fmt: skip
+        if rows.shape[0]:
+            out[k] = rows[0]
+    return out
