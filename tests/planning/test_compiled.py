@@ -25,7 +25,9 @@ from comcore.planning.tracks import Track, courses_of, xy_arrays
 from comcore.planning.watch import (
     ProblemWatch,
     _first_look_compiled,
+    _order,
     _problem_of_row,
+    _row_order,
     first_breaches,
     first_problem,
     in_range_steps,
@@ -187,8 +189,12 @@ def test_the_first_look_at_a_fleet_is_the_same_compiled(fleet, at_goal, headings
     with compiled(False):
         want = _look(index.tracks, index.stay)
     fresh = FleetIndex(at_goal, headings, fleet)  # (tracks with no arrays yet: the look makes them)
-    got = {pair: (steps, repr(_problem_of_row(*pair, fresh.tracks[pair[0]], fresh.tracks[pair[1]], row)))
-           for pair, steps, row in _first_look_compiled(fresh.tracks, fresh.stay)}  # fmt: skip
+    got, tracks = {}, fresh.tracks
+    for (a, b), steps, row in _first_look_compiled(tracks, fresh.stay):
+        problem = _problem_of_row(a, b, tracks[a], tracks[b], row)
+        got[(a, b)] = (steps, repr(problem))
+        if problem is not None:  # and the order the watch's heap keeps it by, before it is made
+            assert _row_order(a, b, tracks[a], row) == _order(problem)
     assert got == want
     for v, tr in fresh.tracks.items():  # and the tracks took views with the right courses
         assert look_kernel.course_array(courses_of(tr.path, headings.get(v))).tolist() == tr.arrays()[2].tolist()
@@ -204,7 +210,7 @@ def test_the_watch_starts_the_same_compiled_on_real_traffic(side, n):
     for on in (False, True):
         with compiled(on):
             watch = ProblemWatch(FleetIndex(sc.at_goal, headings, paths))
-        got[on] = (watch.steps, {p: repr(b) for p, b in watch.best.items()})
+        got[on] = (watch.steps, {p: repr(b) for p, b in watch.problems().items()})
     assert got[True] == got[False]
     assert got[True][0]  # (pairs in range: the look was put to work)
 
@@ -325,3 +331,11 @@ def test_a_block_can_run_in_python_and_the_switch_comes_back():
         assert compiled_switch.on() and not FleetIndex(AtGoal.LEAVE, {}).keep_tables
     with compiled(False), compiled_switch.within(True):
         assert not compiled_switch.on()  # (never compiled where it is switched off)
+
+
+def test_the_watch_reads_the_kernels_row_kinds_by_their_values():
+    """watch.py names pair_problems' row kinds without importing numba: the same values."""
+    from comcore.planning import watch
+
+    kinds = (search_kernel.NO_PROBLEM, search_kernel.VERTEX, search_kernel.BREACH, search_kernel.SWAP)
+    assert (watch.NO_PROBLEM, watch.VERTEX, watch.BREACH, watch.SWAP) == kinds

@@ -27,7 +27,15 @@ from numba import njit
 
 from comcore.planning.search_kernel import _CQ, pair_problems
 
-__all__ = ["BAD_MOVE", "course_array", "courses", "fleet_courses", "fleet_first_problems", "fleet_in_range"]
+__all__ = [
+    "BAD_MOVE",
+    "course_array",
+    "courses",
+    "fleet_courses",
+    "fleet_first_problems",
+    "fleet_in_range",
+    "rank_pair_problems",
+]
 
 #: ``courses(...)[0]`` when the plan has a move that is not to a 4-neighbour (``Track`` raises then).
 BAD_MOVE = -2
@@ -89,7 +97,7 @@ def fleet_in_range(xs, ys, offsets, stay, last):  # type: ignore[no-untyped-def]
     cap = max(1024, 4 * n)
     found = np.empty((3, cap), np.int64)
     m = _pairs_by_step(xs, ys, offsets, stay, last, found)
-    if m > cap:  # (a second pass with room for all: the arrays are not grown inside the loop)
+    if m > cap:  # a second pass with room for all: growing the arrays inside the loop made it 8 × slower
         found = np.empty((3, m), np.int64)
         _pairs_by_step(xs, ys, offsets, stay, last, found)
     key = found[0, :m] * n + found[1, :m]
@@ -172,4 +180,33 @@ def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: 
         )  # fmt: skip
         if rows.shape[0]:
             out[k] = rows[0]
+    return out
+
+
+@njit(cache=True)
+def rank_pair_problems(xs, ys, cs, ends, stay, pa, pb, cuts, ts, first_only):  # type: ignore[no-untyped-def]
+    """``pair_problems`` for pairs of the fleet arrays' rows (:class:`~.fleet_arrays.FleetArrays`,
+    ranks ``pa[k] < pb[k]``) over their steps ``ts[cuts[k]:cuts[k + 1]]``: rows ``(k, kind, t,
+    episode start, code, bits, episode end)`` in pair order — each pair's first problem (none: no
+    row) with ``first_only``, else the first breach of each of its episodes that has one."""
+    out = np.empty((max(16, pa.shape[0]), 7), np.int64)
+    n = 0
+    for k in range(pa.shape[0]):
+        a, b = pa[k], pb[k]
+        rows = pair_problems(
+            xs[a], ys[a], cs[a], ends[a], xs[b], ys[b], cs[b], ends[b], stay, ts[cuts[k] : cuts[k + 1]], first_only
+        )
+        if n + rows.shape[0] > out.shape[0]:
+            out = _grown_rows(out, n, n + rows.shape[0])
+        for i in range(rows.shape[0]):
+            out[n, 0] = k
+            out[n, 1:] = rows[i]
+            n += 1
+    return out[:n]
+
+
+@njit(cache=True)
+def _grown_rows(a, n, need):  # type: ignore[no-untyped-def]
+    out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
+    out[:n] = a[:n]
     return out

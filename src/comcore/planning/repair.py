@@ -43,7 +43,7 @@ from comcore.planning.problems import Problem, Situation, conflict_situation, ep
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
-from comcore.planning.watch import ProblemWatch, first_breaches
+from comcore.planning.watch import ProblemWatch, pair_breaches
 
 __all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
@@ -417,10 +417,7 @@ def _encounter(
 
 def _departures(watch: ProblemWatch) -> list[Departure]:
     """Every breach episode of the final plan (the judge's episodes, pair by pair from the watch)."""
-    tracks = watch.index.tracks
-    episodes = []
-    for (a, b), steps in watch.pairs():
-        episodes.extend(first_breaches(a, b, tracks[a], tracks[b], steps))
+    episodes = pair_breaches(watch.index, list(watch.pairs()))
     episodes.sort(key=lambda e: (e.start, e.a, e.b))
     out = []
     for ep in episodes:

@@ -33,7 +33,7 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
-__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches"]
+__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches", "pair_breaches"]
 
 Pair = tuple[str, str]
 
@@ -49,6 +49,7 @@ class ProblemWatch:
         self.steps: dict[Pair, list[int]] = {}  # the in-range steps of each pair, ascending
         self.partners: dict[str, set[str]] = {v: set() for v in index.tracks}
         self.best: dict[Pair, Problem] = {}
+        self._rows: dict[Pair, list[int]] = {}  # pairs' first problems as compiled rows, made Problems when read
         self._version: dict[Pair, int] = {}
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
         # The first look at the whole fleet is vectorised or compiled (and needs none of the
@@ -76,6 +77,7 @@ class ProblemWatch:
             if first and steps and steps[0] < first:
                 kept[w] = steps[: bisect_left(steps, first)]  # (steps ascend)
             self.best.pop(pair, None)
+            self._rows.pop(pair, None)
             self._version[pair] = self._version.get(pair, 0) + 1
         self.partners[vid] = set()
         if tr is not None:
@@ -93,8 +95,22 @@ class ProblemWatch:
             if self._version.get(pair) != version or (pair[0] in certified and pair[1] in certified):
                 heappop(heap)
                 continue
-            return self.best[pair]
+            return self._problem(pair)
         return None
+
+    def problems(self) -> dict[Pair, Problem]:
+        """Every pair's first problem (pairs without one left out)."""
+        return {pair: self._problem(pair) for pair in sorted(self.best.keys() | self._rows.keys())}
+
+    def _problem(self, pair: Pair) -> Problem:
+        problem = self.best.get(pair)
+        if problem is None:  # (judged compiled: made now)
+            a, b = pair
+            tracks = self.index.tracks
+            problem = _problem_of_row(a, b, tracks[a], tracks[b], self._rows.pop(pair))
+            assert problem is not None
+            self.best[pair] = problem
+        return problem
 
     def earliest_if(self, changed: Mapping[str, Track], certified: Set[str], until: int) -> Problem | None:
         """What :meth:`earliest` would answer if the vessels of ``changed`` had those tracks — when
@@ -119,7 +135,7 @@ class ProblemWatch:
             if pair[0] in changed or pair[1] in changed:
                 aside.append(heappop(heap))
                 continue
-            other = self.best[pair]
+            other = self._problem(pair)
             break
         for entry in aside:
             heappush(heap, entry)
@@ -172,6 +188,17 @@ class ProblemWatch:
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
+        if found and compiled.on():  # every pair judged in one call
+            pairs = [(v, w) if v < w else (w, v) for w in found]
+            rows = iter(_rank_pair_rows(index, pairs, list(found.values()), first_only=True))
+            row = next(rows, None)
+            for k, (pair, steps) in enumerate(zip(pairs, found.values(), strict=True)):
+                if row is not None and row[0] == k:
+                    self._record(pair, steps, row[1:])
+                    row = next(rows, None)
+                else:
+                    self._record(pair, steps, _NONE)
+            return
         for w, steps in found.items():
             self._record((v, w) if v < w else (w, v), steps)
 
@@ -187,11 +214,12 @@ class ProblemWatch:
         self._version[pair] = version
         if row is None:
             problem = first_problem(a, b, tracks[a], tracks[b], steps)
-        else:
-            problem = _problem_of_row(a, b, tracks[a], tracks[b], row)
-        if problem is not None:
-            self.best[pair] = problem
-            heappush(self._heap, (_order(problem), pair, version))
+            if problem is not None:
+                self.best[pair] = problem
+                heappush(self._heap, (_order(problem), pair, version))
+        elif row[0] != NO_PROBLEM:  # the Problem made only if it is read (most are not)
+            self._rows[pair] = row
+            heappush(self._heap, (_row_order(a, b, tracks[a], row), pair, version))
 
 
 def _in_range_steps_of(
@@ -347,6 +375,9 @@ def _order(p: Problem) -> tuple:  # type: ignore[type-arg]
     return (p.key[0], 1, p.key[2], p.key[3])
 
 
+# The kinds of search_kernel.pair_problems' rows (that module imports numba: not imported here).
+NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
+_NONE = [NO_PROBLEM, 0, 0, 0, 0, 0]  # a row for no problem
 _RULES = ((1, "14", "starboard"), (2, "15", "ahead"), (4, "17", "stand-on"))  # search_kernel's breach bits
 
 
@@ -359,10 +390,16 @@ def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Pro
     return _problem_of_row(a, b, ta, tb, rows[0].tolist()) if len(rows) else None
 
 
+def _row_order(a: str, b: str, ta: Track, row: list[int]) -> tuple:  # type: ignore[type-arg]
+    """``_order(_problem_of_row(a, b, ta, tb, row))``, without making the problem."""
+    kind, t = row[0], row[1]
+    if kind == BREACH:
+        return (2 * t, 1, a, b)
+    return (2 * t + (kind == SWAP), 0, ta.cell(t), a, b)
+
+
 def _problem_of_row(a: str, b: str, ta: Track, tb: Track, row: list[int]) -> Problem | None:
     """The problem of a row of :func:`search_kernel.pair_problems` (``None`` for ``NO_PROBLEM``)."""
-    from comcore.planning.search_kernel import BREACH, NO_PROBLEM, VERTEX
-
     kind, t, start, code, bits, _ = row
     if kind == NO_PROBLEM:
         return None
@@ -403,14 +440,49 @@ def first_breaches(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> li
         for ep in episodes:
             del ep.breaches[1:]
         return episodes
-    out = []
-    for _, t, start, code, bits, end in _pair_rows(ta, tb, steps, first_only=False).tolist():
-        ep = new_episode(a, b, start, code)
-        ep.end = end
-        _, rule, what = next(r for r in _RULES if bits & r[0])
-        ep.breaches = [(t, rule, what)]
-        out.append(ep)
-    return out
+    return [_episode_of_row(a, b, row) for row in _pair_rows(ta, tb, steps, first_only=False).tolist()]
+
+
+def _episode_of_row(a: str, b: str, row: list[int]) -> Episode:
+    """The breach episode of a ``BREACH`` row of :func:`search_kernel.pair_problems`, her first breach alone."""
+    _, t, start, code, bits, end = row
+    ep = new_episode(a, b, start, code)
+    ep.end = end
+    _, rule, what = next(r for r in _RULES if bits & r[0])
+    ep.breaches = [(t, rule, what)]
+    return ep
+
+
+def _rank_pair_rows(
+    index: FleetIndex, pairs: list[Pair], steps: list[list[int]], *, first_only: bool
+) -> list[list[int]]:
+    """:func:`look_kernel.rank_pair_problems` on ``pairs`` (ids, ``a < b``) of the index's vessels,
+    read from its fleet arrays: rows ``(k, kind, t, start, code, bits, end)`` for ``pairs[k]``."""
+    import numpy as np
+
+    from comcore.planning import look_kernel  # (numba: imported on first use)
+    from comcore.planning.fleet_arrays import arrays_of
+
+    fleet = arrays_of(index)
+    rank = fleet.rank
+    pa = np.array([rank[a] for a, _ in pairs], np.int64)
+    pb = np.array([rank[b] for _, b in pairs], np.int64)
+    cuts = np.zeros(len(pairs) + 1, np.int64)
+    np.cumsum([len(ts) for ts in steps], out=cuts[1:])
+    ts = np.fromiter(chain.from_iterable(steps), np.int64, int(cuts[-1]))
+    return look_kernel.rank_pair_problems(
+        fleet.xs, fleet.ys, fleet.courses, fleet.ends, index.stay, pa, pb, cuts, ts, first_only
+    ).tolist()
+
+
+def pair_breaches(index: FleetIndex, pairs: list[tuple[Pair, list[int]]]) -> list[Episode]:
+    """``first_breaches`` of each pair of ``pairs`` (with its in-range steps), of the index's plans
+    (compiled if it may: one call for all)."""
+    tracks = index.tracks
+    if not compiled.on():
+        return [ep for (a, b), steps in pairs for ep in first_breaches(a, b, tracks[a], tracks[b], steps)]
+    rows = _rank_pair_rows(index, [p for p, _ in pairs], [s for _, s in pairs], first_only=False)
+    return [_episode_of_row(*pairs[row[0]][0], row[1:]) for row in rows]
 
 
 def _pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
