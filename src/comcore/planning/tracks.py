@@ -81,8 +81,19 @@ class Track:
         return self.path[-1] if self.stay else None
 
     def course(self, t: int) -> Heading | None:
-        courses = self._courses if self._courses is not None else self.courses
-        return courses[t if t < self.end else self.end]
+        t = t if t < self.end else self.end
+        if self._courses is not None:
+            return self._courses[t]
+        # Not worked out for every step: the few steps a judge asks about are read off the path.
+        path = self.path
+        for s in range(t, 0, -1):  # the last move at or before t
+            a, b = path[s - 1], path[s]
+            if a != b:
+                course = _COURSE.get((b[0] - a[0], b[1] - a[1]))
+                return course if course is not None else Heading.between(a, b)  # (raises)
+        if self.heading is not None or t == self.end:
+            return self.heading
+        return self.courses[t]  # before the first move with no heading: the first move's course
 
     def under_way(self, t: int) -> bool:
         return 0 < self.end and t <= self.end
