@@ -29,7 +29,9 @@ INSTANCES = (
 _CHILD = """
 import hashlib, json, sys, time
 from comcore.bench.run import instances
+from comcore.planning import compiled
 from comcore.planning.solver import solve
+compiled.prefer()  # (small instances too: the loops are loaded by the warm-up solve, not timed)
 by_name = {i.name: i for i in instances(False)}
 out = {}
 for name in sys.argv[2].split(","):

@@ -43,12 +43,14 @@ from comcore.planning.fleet_arrays import arrays_of  # noqa: E402
 
 @contextmanager
 def compiled(on: bool):
-    before = compiled_switch.ENABLED
+    before, loaded = compiled_switch.ENABLED, compiled_switch._loaded
     compiled_switch.ENABLED = on
+    compiled_switch.prefer()  # (wanted whatever the fleet size; conftest prefers them for the suite too)
     try:
         yield
     finally:
         compiled_switch.ENABLED = before
+        compiled_switch.prefer(loaded)
 
 
 _BIT = {"starboard": search_kernel.STARBOARD, "ahead": search_kernel.AHEAD, "stand-on": search_kernel.OFF}
@@ -339,3 +341,46 @@ def test_the_watch_reads_the_kernels_row_kinds_by_their_values():
 
     kinds = (search_kernel.NO_PROBLEM, search_kernel.VERTEX, search_kernel.BREACH, search_kernel.SWAP)
     assert (watch.NO_PROBLEM, watch.VERTEX, watch.BREACH, watch.SWAP) == kinds
+
+
+def _fresh_solve(vessels: int, side: int) -> dict:
+    """Solve one random scene in a fresh process: its status and whether numba got loaded."""
+    import json
+    import subprocess
+    import sys
+
+    code = (
+        "import json, sys\n"
+        "from comcore.planning.solver import solve\n"
+        "from comcore.traffic import random_scene\n"
+        f"sol = solve(random_scene(1, width={side}, height={side}, vessels={vessels}))\n"
+        "print(json.dumps({'status': str(sol.status), 'numba': 'numba' in sys.modules}))\n"
+    )
+    env = {k: v for k, v in __import__("os").environ.items() if k != "COMCORE_PURE_PYTHON"}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
+    return json.loads(done.stdout)
+
+
+def test_a_one_off_small_solve_stays_in_python_and_a_large_one_runs_compiled():
+    """A fresh process (``comcore solve`` on a small scene) does not pay for loading the loops; a
+    fleet of ONE_OFF_FROM vessels does (it wins the load back)."""
+    small = _fresh_solve(10, 32)
+    assert small == {"status": "solved", "numba": False}
+    large = _fresh_solve(compiled_switch.ONE_OFF_FROM, 128)
+    assert large["numba"] is True
+
+
+def test_after_a_large_solve_every_loop_runs_compiled():
+    before = compiled_switch._loaded
+    with compiled(True):
+        try:
+            compiled_switch.prefer(False)
+            assert not compiled_switch.on()
+            compiled_switch.consider(compiled_switch.ONE_OFF_FROM - 1)
+            assert not compiled_switch.on()
+            compiled_switch.consider(compiled_switch.ONE_OFF_FROM)
+            assert compiled_switch.on()
+            compiled_switch.consider(3)
+            assert compiled_switch.on()
+        finally:
+            compiled_switch.prefer(before)

@@ -246,6 +246,7 @@ def run_bench(
     from comcore.planning import compiled
 
     if compiled.ENABLED:  # load (the first time: compile) the compiled loops here, once: the children inherit them
+        compiled.prefer()  # (and every solve of the bench runs compiled, small ones too)
         comcore.planning.solver.solve(_paper("paper-ten-vessels")())
     echo(f"compiled loops (numba, extra 'fast'): {'on' if compiled.ENABLED else 'off'}")
     if peers:

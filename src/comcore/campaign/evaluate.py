@@ -117,6 +117,9 @@ def evaluate_scene(
 
 def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> list[dict[str, Any]]:
     """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping)."""
+    from comcore.planning import compiled
+
+    compiled.prefer()  # a chunk solves many scenes: the compiled loops (if installed) are soon won back
     spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
     fam = spec.family(family)
     return [evaluate_scene(fam, k, spec.steps, spec.max_expansions) for k in range(start, stop)]

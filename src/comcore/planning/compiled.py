@@ -9,6 +9,15 @@ speed only. The environment variable ``COMCORE_PURE_PYTHON=1`` switches it off; 
 imported on the first compiled call, not with comcore. A caller may also run a block in
 Python (:func:`within`): ``solve`` does so for the solution list of a two-vessel fleet,
 where setting up the arrays costs more than it saves.
+
+Loading the loops costs a process about half a second (numba's import, then each loop's
+machine code from its cache; after installing, the first load compiles them: about 15 s).
+A one-off solve of a small fleet — ``comcore solve`` on a ten-vessel scene, a new process
+each time — would pay that for a few milliseconds saved, so ``solve`` runs compiled only
+once they are loaded or when the fleet is large enough to win the load back in one solve
+(:func:`consider`, :data:`ONE_OFF_FROM`); a process that will solve many scenes (the bench, a
+campaign's workers, the tests) says so with :func:`prefer`. Once wanted, every loop of the
+process runs compiled (phase 1's A* in the scene generators too), small fleets included.
 """
 
 from __future__ import annotations
@@ -19,7 +28,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
-__all__ = ["AVAILABLE", "ENABLED", "on", "within"]
+__all__ = ["AVAILABLE", "ENABLED", "ONE_OFF_FROM", "on", "consider", "prefer", "within"]
 
 #: numba is installed.
 AVAILABLE = importlib.util.find_spec("numba") is not None
@@ -28,10 +37,17 @@ ENABLED = AVAILABLE and os.environ.get("COMCORE_PURE_PYTHON", "") != "1"
 
 _WANTED: ContextVar[bool] = ContextVar("comcore_compiled", default=True)
 
+#: Fleets of this many vessels or more are solved compiled even before the loops are loaded: one
+#: such solve wins their loading back (measured, docs/bench.md: 100 vessels on 32 × 32, 0.40 s in
+#: Python against 0.12 s compiled plus 0.5 s of loading; 500 on 256 × 256, 6.3 s against 1.7 s).
+ONE_OFF_FROM = 200
+_loaded = False  # the loops are wanted in this process: a large solve, or prefer()
+
 
 def on() -> bool:
-    """Whether the loops run compiled here: :data:`ENABLED`, unless :func:`within` says not."""
-    return ENABLED and _WANTED.get()
+    """Whether the loops run compiled here: :data:`ENABLED`, once they are wanted in this process
+    (:func:`consider`, :func:`prefer`), unless :func:`within` says not."""
+    return ENABLED and _loaded and _WANTED.get()
 
 
 @contextmanager
@@ -42,3 +58,18 @@ def within(wanted: bool) -> Iterator[None]:
         yield
     finally:
         _WANTED.reset(token)
+
+
+def consider(vessels: int) -> None:
+    """Before a solve of ``vessels`` vessels: from a fleet of :data:`ONE_OFF_FROM` vessels on, the
+    loops are wanted (loaded by this solve) — and then for every later solve of the process."""
+    global _loaded
+    if vessels >= ONE_OFF_FROM:
+        _loaded = True
+
+
+def prefer(wanted: bool = True) -> None:
+    """Run the loops compiled from now on in this process (when :data:`ENABLED`), small fleets too:
+    for a process that will solve many scenes, where loading the loops once is soon won back."""
+    global _loaded
+    _loaded = wanted

@@ -70,10 +70,13 @@ def solve(
     It is counted in expansions, not seconds, so a limited solve stays deterministic; about
     100 000 expansions a second on this kind of machine (docs/bench.md).
 
-    Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`).
+    Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`). The
+    loops run compiled once they are wanted (:func:`comcore.planning.compiled.consider`: a large
+    fleet, or a process that solves many); the plans are the same either way.
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
+    compiled.consider(len(scenario.vessels))
     with collector_paused():
         return _solve(scenario, method, path_finder, max_iterations, max_expansions)
 
@@ -90,7 +93,7 @@ def _solve(
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
     if method == "comcore":
-        with compiled.within(len(scenario.vessels) >= COMPILED_FROM):
+        with compiled.within(compiled.on() and len(scenario.vessels) >= COMPILED_FROM):
             out = repair(scenario, initial, bound, max_expansions)
         t2 = time.perf_counter()
         return _finish(
