@@ -1,6 +1,7 @@
 """Campaigns: the spec, the three executors giving the same rows (Dask on a real local cluster),
 kill and resume, a dying worker, and the report."""
 
+import json
 import os
 import signal
 import socket
@@ -289,3 +290,20 @@ def test_a_campaign_can_bound_each_scenes_search_work(tmp_path):
     assert "search limit" not in (tmp_path / "free" / "report.md").read_text()
     with pytest.raises(InputError, match="max_expansions"):
         spec_from_mapping(dict(SPEC, max_expansions=0), "bad.yaml")
+
+
+@pytest.mark.parametrize("vessels, loaded", [([2, 4], False), ([10, 12], True)])
+def test_a_chunk_runs_the_compiled_loops_only_for_fleets_that_gain(vessels, loaded):
+    """In a fresh worker process: a family of tiny fleets stays in Python (quicker there), one
+    whose fleets reach PREFER_COMPILED_FROM vessels loads the compiled loops (when installed)."""
+    pytest.importorskip("numba")
+    spec = {"name": "w", "families": [{**SPEC["families"][0], "count": 2, "vessels": vessels}]}
+    code = (
+        "import json, sys\n"
+        "from comcore.campaign.evaluate import run_chunk\n"
+        f"rows = run_chunk(json.loads({json.dumps(json.dumps(spec))}), 'transit-10', 0, 2)\n"
+        "print(json.dumps({'rows': len(rows), 'numba': 'numba' in sys.modules}))\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "COMCORE_PURE_PYTHON"}
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
+    assert json.loads(done.stdout) == {"rows": 2, "numba": loaded}

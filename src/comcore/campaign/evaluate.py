@@ -115,11 +115,19 @@ def evaluate_scene(
     return row
 
 
+#: A chunk of a family with fleets of up to this many vessels or more runs the compiled loops (when
+#: installed) from its first scene. Below it they gain nothing: 10 000 scenes of 2–4 vessels on
+#: 7 × 7, serial, 11.5 s compiled against 9.7 s in Python (docs/campaigns.md); the paper's ten
+#: vessels 7.7 → 3.3 ms a scene, 100 on 32 × 32 0.40 → 0.12 s.
+PREFER_COMPILED_FROM = 10
+
+
 def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> list[dict[str, Any]]:
     """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping)."""
     from comcore.planning import compiled
 
-    compiled.prefer()  # a chunk solves many scenes: the compiled loops (if installed) are soon won back
     spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
     fam = spec.family(family)
+    if fam.vessels[1] >= PREFER_COMPILED_FROM:  # a chunk solves many scenes: loading the loops is soon won back
+        compiled.prefer()
     return [evaluate_scene(fam, k, spec.steps, spec.max_expansions) for k in range(start, stop)]
