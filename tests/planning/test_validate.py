@@ -64,3 +64,64 @@ def test_conflicts_under_at_goal():
     assert kinds(paths, stay) == ["vertex"]
     leave = Scenario("lv", stay.grid, stay.vessels)
     assert kinds(paths, leave) == []
+
+
+# -- the quick pass (quick_checks) against the loops ------------------------------------------
+from hypothesis import example, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from comcore.planning import validate  # noqa: E402
+
+from .strategies import walk  # noqa: E402
+
+_STEPS = st.sampled_from([(1, 0), (0, 1), (-1, 0), (0, -1), (0, 0), (1, 0), (0, 1), (-1, 0), (0, -1), (2, 0)])
+_plans = st.dictionaries(
+    st.sampled_from("abcd"),
+    st.builds(walk, st.tuples(st.integers(-1, 5), st.integers(0, 5)), st.lists(_STEPS, max_size=8)),
+    min_size=1,
+    max_size=4,
+)
+
+
+@settings(max_examples=500, deadline=None)
+@example({"a": ((0, 0), (2, 0), (3, 0))}, set(), {"a": Heading.E}, AtGoal.LEAVE, False, False, False)  # a jump alone
+@example({"a": ((0, 0), (1, 0), (2, 0)), "b": ((1, 0), (0, 0), (0, 1))}, set(), {}, AtGoal.LEAVE, False, False, False)
+@example({"a": ((0, 0), (1, 0)), "b": ((2, 0), (1, 0), (1, 1))}, set(), {}, AtGoal.STAY, False, False, False)
+@given(
+    _plans,
+    st.sets(st.tuples(st.integers(0, 5), st.integers(0, 5)), max_size=4),
+    st.dictionaries(st.sampled_from("abcd"), st.sampled_from([None, *Heading])),
+    st.sampled_from(list(AtGoal)),
+    st.booleans(),
+    st.booleans(),
+    st.booleans(),
+)
+def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
+    plans, land, headings, at_goal, holds_allowed, report_holds, misplace_goal
+):
+    vessels = tuple(
+        Vessel(v, p[0], (p[-1][0], p[-1][1] + 1) if misplace_goal and v == "a" else p[-1], headings.get(v))
+        for v, p in sorted(plans.items())
+        if Grid(6, 6).contains(p[0])
+    )
+    if not vessels:
+        return
+    sc = Scenario("q", Grid(6, 6, obstacles=frozenset(land)), vessels, at_goal)
+    reported = (
+        {v: [t for t in range(1, len(p)) if p[t] == p[t - 1]] for v, p in plans.items()} if report_holds else None
+    )
+    kw = {"holds_allowed": holds_allowed, "reported_holds": reported}
+    saved = validate.QUICK_FROM, validate.QUICK_IMPORT_FROM
+    try:
+        validate.QUICK_FROM = validate.QUICK_IMPORT_FROM = 10**9  # the loops alone
+        plain = validate_plan(sc, plans, **kw)
+        validate.QUICK_FROM = validate.QUICK_IMPORT_FROM = 0  # the quick pass first
+        quick = validate._quickly_valid(sc, plans, **kw)
+        both = validate_plan(sc, plans, **kw)
+    finally:
+        validate.QUICK_FROM, validate.QUICK_IMPORT_FROM = saved
+    assert both == plain
+    if quick:
+        assert plain == []
+    if plain == [] and not (reported and any(reported.values()) and not holds_allowed):
+        assert quick  # (the quick pass is not a pass that always defers)

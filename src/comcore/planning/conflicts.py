@@ -95,38 +95,10 @@ def has_conflict(paths: Mapping[str, Path], at_goal: AtGoal = AtGoal.LEAVE) -> b
     cells = sum(len(p) for p in paths.values()) if at_goal is AtGoal.LEAVE else horizon * len(paths)
     if cells <= _SMALL:
         return _any_conflict(paths, horizon if at_goal is AtGoal.STAY else 0)
-    import numpy as np
+    from comcore.planning import quick_checks  # (numpy: imported for large plans only)
 
-    stay = at_goal is AtGoal.STAY
-    ts, xs, ys, moves = [], [], [], []
-    for path in paths.values():
-        p = np.asarray(path, dtype=np.int64).reshape(-1, 2)
-        if stay and len(p) < horizon:
-            p = np.concatenate([p, np.repeat(p[-1:], horizon - len(p), axis=0)])
-        ts.append(np.arange(len(p)))
-        xs.append(p[:, 0])
-        ys.append(p[:, 1])
-    t, x, y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
-    x0, y0 = x.min(), y.min()
-    span_y = int(y.max() - y0) + 1
-    n_cells = (int(x.max() - x0) + 1) * span_y
-    if n_cells * n_cells * (horizon + 1) >= 2**62:  # too wide to encode: scan
+    xs, ys, offsets = quick_checks.flat(list(paths.values()))
+    try:
+        return quick_checks.any_conflict(xs, ys, offsets, at_goal is AtGoal.STAY)
+    except OverflowError:  # too wide to encode: scan
         return earliest_conflict(paths, at_goal) is not None
-    cell = (x - x0) * span_y + (y - y0)
-    _, counts = np.unique(t * n_cells + cell, return_counts=True)
-    if (counts > 1).any():
-        return True
-    start = 0
-    for seq in ts:  # moves (t, from, to) within each vessel's rows
-        n = len(seq)
-        a, b = cell[start : start + n - 1], cell[start + 1 : start + n]
-        moving = a != b
-        moves.append(((seq[:-1] * n_cells + a) * n_cells + b)[moving])
-        moves.append(-(((seq[:-1] * n_cells + b) * n_cells + a)[moving]) - 1)  # the reverse move, marked
-        start += n
-    if not moves:
-        return False
-    keys = np.concatenate(moves)
-    forward = keys[keys >= 0]
-    backward = -keys[keys < 0] - 1
-    return bool(np.isin(forward, backward).any())

@@ -14,14 +14,13 @@ Only built when numba is installed (the ``fast`` extra); see :mod:`.search_kerne
 
 from __future__ import annotations
 
-from functools import lru_cache
 from weakref import WeakKeyDictionary
 
 import numpy as np
 from numba import njit
 
-from comcore.model.grid import Grid
 from comcore.planning.occupancy import FleetIndex
+from comcore.planning.quick_checks import water_of
 
 __all__ = ["FleetArrays", "arrays_of", "water_of"]
 
@@ -48,16 +47,6 @@ def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArray
         mirror._build()
     mirror.sync()
     return mirror
-
-
-@lru_cache(maxsize=8)
-def water_of(grid: Grid) -> np.ndarray:
-    """The grid's water cells as booleans indexed ``[x, y]``."""
-    water = np.ones((grid.width, grid.height), np.bool_)
-    for x, y in grid.obstacles:
-        if 0 <= x < grid.width and 0 <= y < grid.height:
-            water[x, y] = False
-    return water
 
 
 class FleetArrays:

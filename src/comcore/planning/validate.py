@@ -17,13 +17,14 @@ water, and no two paths have a vertex or swap conflict under the scenario's
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterable, Mapping
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from comcore.model.conflict import ConflictKind, Path
 from comcore.model.geometry import HEADING_OF_DELTA, Heading
-from comcore.model.scenario import Scenario
+from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.vessel import Vessel
 from comcore.planning.conflicts import has_conflict, iter_conflicts
 
@@ -53,6 +54,8 @@ def validate_plan(
     solution reports as speed changes (``reported_holds``: vessel -> steps ``t`` with
     ``path[t] == path[t-1]``).
     """
+    if _quickly_valid(scenario, paths, holds_allowed=holds_allowed, reported_holds=reported_holds):
+        return []
     reported = {v: set(ts) for v, ts in (reported_holds or {}).items()}
     out: list[Violation] = []
     known = {v.id for v in scenario.vessels}
@@ -73,6 +76,55 @@ def validate_plan(
             kind = "swap" if c.kind is ConflictKind.SWAP else "vertex"
             out.append(Violation(kind, c.vessels, c.time, f"conflict: {c.describe()}"))
     return out
+
+
+#: Path cells from which a plan is first checked whole with numpy (quick_checks), and listed cell by
+#: cell only if that finds something — when numpy is loaded already (measured: even near 100 cells;
+#: 3 300 cells 2.3 → 0.34 ms; 1000 vessels on 256 × 256, 172 000 cells, 79–130 → 32 ms) ...
+QUICK_FROM = 200
+#: ... or from this many cells if it is not (importing numpy takes ~90 ms here).
+QUICK_IMPORT_FROM = 150_000
+
+
+def _quickly_valid(
+    scenario: Scenario,
+    paths: Mapping[str, Path],
+    *,
+    holds_allowed: bool,
+    reported_holds: Mapping[str, Iterable[int]] | None,
+) -> bool:
+    """``True`` when a large plan is seen to be valid by the vectorised passes of
+    :mod:`~comcore.planning.quick_checks` (``False``: small, or something to list — the loops below
+    then decide). Holds count as moves only with ``holds_allowed`` or when none are reported, so
+    that a reported hold is always checked against its step by the loops."""
+    vessels = sorted(scenario.vessels, key=lambda v: v.id)
+    if len(paths) != len(vessels) or any(v.id not in paths for v in vessels):
+        return False
+    plans = [paths[v.id] for v in vessels]
+    cells = sum(map(len, plans))
+    if cells < QUICK_FROM or (cells < QUICK_IMPORT_FROM and "numpy" not in sys.modules) or not all(plans):
+        return False
+    if any(tuple(p[0]) != v.start or tuple(p[-1]) != v.goal for v, p in zip(vessels, plans, strict=True)):
+        return False
+    if reported_holds and any(reported_holds.values()) and not holds_allowed:
+        return False
+    from comcore.planning import quick_checks  # (numpy: imported for large plans only)
+
+    try:
+        xs, ys, offsets = quick_checks.flat(plans)
+    except (TypeError, ValueError, OverflowError):  # a cell that is not two integers: the loops say what
+        return False
+    import numpy as np
+
+    headings = np.array([-1 if v.heading is None else int(v.heading) for v in vessels], np.int64)
+    if not quick_checks.cells_ok(scenario.grid, xs, ys):
+        return False
+    if not quick_checks.moves_ok(xs, ys, offsets, headings, holds=holds_allowed):
+        return False
+    try:
+        return not quick_checks.any_conflict(xs, ys, offsets, scenario.at_goal is AtGoal.STAY)
+    except OverflowError:
+        return False
 
 
 def _endpoint_violations(vessel: Vessel, path: Path) -> list[Violation]:
