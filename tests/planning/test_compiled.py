@@ -384,3 +384,28 @@ def test_after_a_large_solve_every_loop_runs_compiled():
             assert compiled_switch.on()
         finally:
             compiled_switch.prefer(before)
+
+
+def test_the_arrays_die_with_their_index():
+    """No cycle and no global table keeps a solve's mirror alive (a campaign solves thousands)."""
+    import gc
+    import weakref
+
+    sc = transit_scene(1, width=16, height=16, vessels=8)
+    paths = plan_all(sc.grid, sc.vessels)
+    index = FleetIndex(sc.at_goal, {v.id: v.heading for v in sc.vessels}, paths, tables=False)
+    mirror = weakref.ref(arrays_of(index, (16, 16)))
+    was = gc.isenabled()
+    gc.disable()  # (reference counting alone must free them: solve pauses the collector)
+    try:
+        del index
+        assert mirror() is None
+    finally:
+        if was:
+            gc.enable()
+    with compiled(True):
+        before = sum(isinstance(o, fleet_arrays.FleetArrays) for o in gc.get_objects())
+        for _ in range(3):
+            solve(sc)
+        after = sum(isinstance(o, fleet_arrays.FleetArrays) for o in gc.get_objects())
+    assert after <= before

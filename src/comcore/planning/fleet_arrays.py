@@ -14,7 +14,7 @@ Only built when numba is installed (the ``fast`` extra); see :mod:`.search_kerne
 
 from __future__ import annotations
 
-from weakref import WeakKeyDictionary
+import weakref
 
 import numpy as np
 from numba import njit
@@ -30,15 +30,14 @@ __all__ = ["FleetArrays", "arrays_of", "water_of"]
 #: the grid's area times the horizon — and a zone holds about a vessel at a time either way.
 MIN_SHIFT = 2
 ZONES_PER_VESSEL = 4
-_MIRRORS: WeakKeyDictionary[FleetIndex, FleetArrays] = WeakKeyDictionary()
 
 
 def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArrays:
-    """The index's mirror (made on first use, dropped with the index), in step with it; ``extent``
+    """The index's mirror (made on first use, kept by the index and dropped with it), in step with it; ``extent``
     (the grid's width and height) sizes its zones, else the plans do (grown if a plan goes beyond)."""
-    mirror = _MIRRORS.get(index)
+    mirror = index.mirror
     if mirror is None:
-        mirror = _MIRRORS[index] = FleetArrays(index, extent)
+        mirror = index.mirror = FleetArrays(index, extent)
     elif (
         mirror.x0 > 0 or mirror.y0 > 0 or mirror.x0 + mirror.width < extent[0] or mirror.y0 + mirror.height < extent[1]
     ):
@@ -53,13 +52,19 @@ class FleetArrays:
     """Flat arrays of the plans in a :class:`FleetIndex` (see the module docstring)."""
 
     def __init__(self, index: FleetIndex, extent: tuple[int, int]) -> None:
-        self.index = index
+        self._index = weakref.ref(index)  # (held by the index: a strong reference back would keep both alive)
         self.x0, self.y0 = 0, 0  # the zones cover x0 .. x0 + width - 1, y0 .. y0 + height - 1
         self.width, self.height = extent
         self.ids = sorted(set(index.headings) | set(index.tracks))
         self.rank = {v: i for i, v in enumerate(self.ids)}
         self.stay = index.stay
         self._build()
+
+    @property
+    def index(self) -> FleetIndex:
+        index = self._index()
+        assert index is not None, "the fleet index of these arrays is gone"
+        return index
 
     def _build(self) -> None:
         index = self.index

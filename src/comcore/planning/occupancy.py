@@ -13,6 +13,7 @@ costs the length of the plans changed, not of the whole fleet's.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 from comcore.model.conflict import Path
 from comcore.model.geometry import Cell, Heading
@@ -56,6 +57,7 @@ class FleetIndex:
         self._ready = False  # the dictionaries exist and are up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
         self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)
+        self.mirror: Any = None  # the compiled loops' flat arrays of these plans (fleet_arrays.arrays_of)
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
 
