@@ -12,12 +12,14 @@ from __future__ import annotations
 import argparse
 import time
 
+from comcore.planning import compiled
 from comcore.sim.metrics import summarise
 from comcore.sim.simulator import simulate
 from comcore.traffic import transit_scene
 
 
 def main() -> None:
+    compiled.prefer()  # many scenes in one process: the compiled loops (if installed) from the first
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=30)
     args = ap.parse_args()

@@ -15,6 +15,7 @@ import statistics
 import time
 
 from comcore.errors import NoPathError
+from comcore.planning import compiled
 from comcore.planning.close_quarters import judge_plan
 from comcore.planning.solver import solve
 from comcore.planning.validate import validate_plan
@@ -22,6 +23,7 @@ from comcore.traffic import transit_mix
 
 
 def main() -> None:
+    compiled.prefer()  # many scenes in one process: the compiled loops (if installed) from the first
     ap = argparse.ArgumentParser()
     ap.add_argument("--scenes", type=int, default=300)
     ap.add_argument("--method", default="comcore")
