@@ -26,12 +26,13 @@ __all__ = ["flat", "water_of", "cells_ok", "moves_ok", "any_conflict"]
 
 
 def flat(paths: Sequence[Path]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``(xs, ys, offsets)`` of ``paths`` laid end to end (int64)."""
+    """``(xs, ys, offsets)`` of ``paths`` laid end to end (contiguous int64: what the compiled
+    loops read too)."""
     offsets = np.zeros(len(paths) + 1, np.int64)
     np.cumsum(np.fromiter(map(len, paths), np.int64, len(paths)), out=offsets[1:])
     total = int(offsets[-1])
     cells = np.fromiter(chain.from_iterable(chain.from_iterable(paths)), np.int64, 2 * total)
-    return cells[0::2], cells[1::2], offsets
+    return cells[0::2].copy(), cells[1::2].copy(), offsets
 
 
 @lru_cache(maxsize=8)

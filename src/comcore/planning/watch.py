@@ -190,14 +190,9 @@ class ProblemWatch:
         found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
         if found and compiled.on():  # every pair judged in one call
             pairs = [(v, w) if v < w else (w, v) for w in found]
-            rows = iter(_rank_pair_rows(index, pairs, list(found.values()), first_only=True))
-            row = next(rows, None)
+            judged = {row[0]: row[1:] for row in _rank_pair_rows(index, pairs, list(found.values()), first_only=True)}
             for k, (pair, steps) in enumerate(zip(pairs, found.values(), strict=True)):
-                if row is not None and row[0] == k:
-                    self._record(pair, steps, row[1:])
-                    row = next(rows, None)
-                else:
-                    self._record(pair, steps, _NONE)
+                self._record(pair, steps, judged.get(k, _NONE))
             return
         for w, steps in found.items():
             self._record((v, w) if v < w else (w, v), steps)
@@ -278,14 +273,11 @@ def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tu
     import numpy as np
 
     from comcore.planning import look_kernel  # (numba: imported on first use)
+    from comcore.planning.quick_checks import flat
 
     ids = sorted(tracks)
     fleet = [tracks[v] for v in ids]
-    offsets = np.zeros(len(ids) + 1, np.int64)
-    np.cumsum([len(tr.path) for tr in fleet], out=offsets[1:])
-    total = int(offsets[-1])
-    flat = np.fromiter(chain.from_iterable(chain.from_iterable(tr.path for tr in fleet)), np.int64, 2 * total)
-    xs, ys = flat[0::2].copy(), flat[1::2].copy()
+    xs, ys, offsets = flat([tr.path for tr in fleet])
     headings = np.array([-1 if tr.heading is None else int(tr.heading) for tr in fleet], np.int64)
     cs, bad = look_kernel.fleet_courses(xs, ys, offsets, headings)
     if bad.any():
