@@ -75,10 +75,7 @@ class FleetArrays:
             self.x0, self.y0 = min(self.x0, int(xs.min())), min(self.y0, int(ys.min()))
             x1, y1 = max(x1, int(xs.max()) + 1), max(y1, int(ys.max()) + 1)
         self.width, self.height = x1 - self.x0, y1 - self.y0
-        shift, most = MIN_SHIFT, max(64, ZONES_PER_VESSEL * len(self.ids))
-        while (((self.width - 1) >> shift) + 1) * (((self.height - 1) >> shift) + 1) > most:
-            shift += 1
-        self.shift = shift
+        self.shift = shift = zone_shift(self.width, self.height, len(self.ids), MIN_SHIFT)
         self.zones_x = ((self.width - 1) >> shift) + 1
         self.zones = self.zones_x * (((self.height - 1) >> shift) + 1)
         n = len(self.ids)
@@ -179,6 +176,17 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
                     p = nxt[p]
                 nxt[p] = nxt[e]
             nxt[e] = -1
+
+
+@njit(cache=True)
+def zone_shift(width, height, vessels, least):  # type: ignore[no-untyped-def]
+    """The zones' side, ``2**shift`` cells (at least ``2**least``: MIN_SHIFT, read by the caller so that
+    tests may change it), for plans spanning ``width`` × ``height`` cells: widened while there would
+    be more than ``ZONES_PER_VESSEL`` zones per vessel (at least 64)."""
+    shift, most = least, max(64, ZONES_PER_VESSEL * vessels)
+    while (((width - 1) >> shift) + 1) * (((height - 1) >> shift) + 1) > most:
+        shift += 1
+    return shift
 
 
 @njit(cache=True, inline="always")

@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from comcore.planning.fleet_arrays import zone_shift
 from comcore.planning.search_kernel import _CQ, pair_problems
 
 __all__ = [
@@ -125,9 +126,7 @@ def _pairs_by_step(xs, ys, offsets, stay, last, found):  # type: ignore[no-untyp
     cap = found.shape[1]
     x0, y0 = xs.min(), ys.min()
     width, height = xs.max() - x0 + 1, ys.max() - y0 + 1
-    shift, most = 2, max(64, 4 * n)  # zones as fleet_arrays sizes them: a few per vessel at most
-    while (((width - 1) >> shift) + 1) * (((height - 1) >> shift) + 1) > most:
-        shift += 1
+    shift = zone_shift(width, height, n, 2)  # zones as the fleet arrays size them, 4 × 4 cells at least
     zx, zy = ((width - 1) >> shift) + 1, ((height - 1) >> shift) + 1
     head = np.full(zx * zy, -1, np.int64)
     stamp = np.full(zx * zy, -1, np.int64)  # the step a zone's list is of (older lists are empty)
