@@ -115,8 +115,8 @@ def evaluate_scene(
     return row
 
 
-#: A chunk of a family with fleets of up to this many vessels or more runs the compiled loops (when
-#: installed) from its first scene. Below it they gain nothing: 10 000 scenes of 2–4 vessels on
+#: A chunk of a family whose fleets reach this many vessels runs the compiled loops (when installed)
+#: from its first scene. Below it they gain nothing: 10 000 scenes of 2–4 vessels on
 #: 7 × 7, serial, 11.5 s compiled against 9.7 s in Python (docs/campaigns.md); the paper's ten
 #: vessels 7.7 → 3.3 ms a scene, 100 on 32 × 32 0.40 → 0.12 s.
 PREFER_COMPILED_FROM = 10
