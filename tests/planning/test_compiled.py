@@ -4,6 +4,7 @@ and expansions (phase 1's A*, the space-time search, the fleet arrays, the pair 
 Each test runs both (``compiled_switch.ENABLED`` switched) on the same input and compares.
 """
 
+import functools
 import itertools
 import random
 from contextlib import contextmanager
@@ -273,6 +274,44 @@ def test_a_search_finds_the_same_plan_compiled(seed, side, n, land, at_goal, mod
     assert fast == python
 
 
+def test_a_borrowed_view_is_the_array_itself():
+    """What the search kernel's loop works on: the same memory, shape and strides (a column too)."""
+    from numba import njit
+
+    from comcore.planning.borrowed import borrowed
+
+    @njit
+    def through_a_view(a):
+        view = borrowed(a)
+        view[1, 2] = 7
+        column = borrowed(a[:, 1])
+        column[0] = -1
+        return view.shape[0], view.shape[1], view.sum(), column.sum()
+
+    a = search_kernel.np.arange(12, dtype=search_kernel.np.int32).reshape(3, 4)
+    assert through_a_view(a) == (3, 4, 66 - 6 + 7 - 1 - 1, -1 + 5 + 9)
+    assert a[1, 2] == 7 and a[0, 1] == -1
+
+
+def test_a_long_search_grows_its_arrays_and_finds_the_same_plan_compiled():
+    """Searches of hundreds of expansions, so that the kernel grows its nodes, heap, episode pool and
+    closed set between runs of its loop (it starts with room for about 200 expansions) — the same plans
+    and expansions as the Python loop."""
+    most = 0
+    for seed, mode in itertools.product(range(6), ("strict", "soft", "safety")):
+        sc = transit_scene(seed, width=40, height=40, vessels=40, land=0.2, at_goal=AtGoal.LEAVE)
+        paths = plan_all(sc.grid, sc.vessels)
+        headings = {v.id: v.heading for v in sc.vessels}
+        index = FleetIndex(AtGoal.LEAVE, headings, paths)
+        me = sc.vessels[seed]
+        kw = {"strict": mode == "strict", "rules": mode != "safety", "budget": None}
+        planner = functools.partial(spacetime.SpaceTimePlanner, sc.grid, index, headings, AtGoal.LEAVE, exclude=me.id)
+        python, fast = _both(planner, me, (me.start,), **kw)
+        assert fast == python
+        most = max(most, python[1])
+    assert most > 600  # (> 512 states closed, > 1 024 nodes: else the arrays never grew and this tests nothing)
+
+
 @settings(max_examples=300, deadline=None)
 @given(st.integers(0, 10_000), st.integers(2, 30), st.integers(2, 30), st.sampled_from([0.0, 0.2, 0.4]))
 def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):
@@ -386,6 +425,11 @@ def test_after_a_large_solve_every_loop_runs_compiled():
             compiled_switch.prefer(before)
 
 
+def _alive_mirrors(gc):  # type: ignore[no-untyped-def]
+    # (type(), not isinstance(): a dead weakref.proxy among the objects raises on isinstance)
+    return sum(type(o) is fleet_arrays.FleetArrays for o in gc.get_objects())
+
+
 def test_the_arrays_die_with_their_index():
     """No cycle and no global table keeps a solve's mirror alive (a campaign solves thousands)."""
     import gc
@@ -404,8 +448,8 @@ def test_the_arrays_die_with_their_index():
         if was:
             gc.enable()
     with compiled(True):
-        before = sum(isinstance(o, fleet_arrays.FleetArrays) for o in gc.get_objects())
+        before = _alive_mirrors(gc)
         for _ in range(3):
             solve(sc)
-        after = sum(isinstance(o, fleet_arrays.FleetArrays) for o in gc.get_objects())
+        after = _alive_mirrors(gc)
     assert after <= before

@@ -20,10 +20,9 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from numba.core import types
-from numba.typed import Dict
 
 from comcore.planning.array_heap import grown, sift_down, sift_up
+from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
 __all__ = ["search", "violations"]
@@ -211,8 +210,12 @@ def _room(pool, top, fleet_size):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def _tail_clear(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, t, fx, fy, k0, goal_ok_after, strict, near):  # type: ignore[no-untyped-def]
-    """SpaceTimePlanner._tail_clear along ``follow[k0:]``: ``(pool, near, breaches, stop)``."""
+def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_after, strict, near):  # type: ignore[no-untyped-def]
+    """SpaceTimePlanner._tail_clear along ``follow[k0:]`` from the episodes ``eps``: ``(breaches, stop)``.
+    (Its steps' episodes are not kept: it works in a pool of its own.)"""
+    pool = np.empty((eps.shape[0] + 2 * near.shape[0] + 8, 4), np.int32)
+    pool[: eps.shape[0]] = eps
+    e0, n_eps, top = 0, eps.shape[0], eps.shape[0]
     total = 0
     n = fx.shape[0]
     for j in range(n - k0):
@@ -223,21 +226,23 @@ def _tail_clear(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, t, fx, fy
             dx, dy = nx - x, ny - y
             nh = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
             if h != _FREE and nh != h and nh != (h + 1) % 4 and nh != (h + 3) % 4:
-                return pool, near, 0, j  # would turn back on the new course
+                return 0, j  # would turn back on the new course
         if _occupied(fleet, sizes, stay, me, nx, ny, t + 1):
-            return pool, near, 0, j
+            return 0, j
         if (nx != x or ny != y) and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
-            return pool, near, 0, j
-        pool = _room(pool, top, near.shape[0])
+            return 0, j
+        if top + near.shape[0] > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
+            pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
+            e0, top = 0, n_eps
         m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
         if breaches and strict:
-            return pool, near, 0, j
+            return 0, j
         total += breaches
         e0, n_eps, top = top, m, top + m
         x, y, h, t = nx, ny, nh, t + 1
     if goal_ok_after < t:
-        return pool, near, total, -1
-    return pool, near, 0, n - k0
+        return total, -1
+    return 0, n - k0
 
 
 @njit(cache=True)
@@ -250,6 +255,33 @@ def _same_state(pool, nodes, m, x, y, h, tf, e0, n_key):  # type: ignore[no-unty
             if pool[m0 + i, c] != pool[e0 + i, c]:
                 return False
     return True
+
+
+@njit(cache=True, inline="always")
+def _slot(table, key):  # type: ignore[no-untyped-def]
+    """The row of ``key`` in an open-addressing table of ``(key, value)`` rows (value -1: a free row), or
+    the free row where it would go. The table's length is a power of two, never more than half full."""
+    mask = table.shape[0] - 1
+    i = ((key * -7046029254386353131) >> 24) & mask  # (Fibonacci hashing: the multiplier is 2**64 / phi)
+    while table[i, 1] >= 0 and table[i, 0] != key:
+        i = (i + 1) & mask
+    return i
+
+
+@njit(cache=True)
+def _rehashed(table):  # type: ignore[no-untyped-def]
+    """An open-addressing table twice the size, with the same rows."""
+    bigger = np.full((2 * table.shape[0], 2), -1, np.int64)
+    for i in range(table.shape[0]):
+        if table[i, 1] >= 0:
+            j = _slot(bigger, table[i, 0])
+            bigger[j, 0], bigger[j, 1] = table[i, 0], table[i, 1]
+    return bigger
+
+
+# The search's counters between runs of its loop (`_expand`), kept in one array.
+_SIZE, _COUNT, _TOP, _EXPANSIONS, _CHECKS, _BLOCKED_TO, _CLOSED = 0, 1, 2, 3, 4, 5, 6
+_NEED_ROOM = -1
 
 
 @njit(cache=True)
@@ -280,20 +312,25 @@ def search(  # type: ignore[no-untyped-def]
     ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
     ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
     ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it).
+
+    The loop itself is :func:`_expand`; this makes its arrays and grows them between its runs
+    (it stops before an expansion that might not have the room). No array is reassigned inside
+    the loop, on purpose: numba counts the references of an array variable reassigned in a
+    loop at every turn (atomic operations), which took a third of the search's time.
     """
-    width, height = water.shape
+    width = water.shape[0]
     sx, sy, course0, t0 = start
     tx, ty = goal
+    fleet_size = fleet[3].shape[0]
     # nodes: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet), key step, key count
     nodes = np.empty((1024, 10), np.int64)
-    pool = np.empty((max(1024, 2 * start_eps.shape[0]), 4), np.int32)
+    chain = np.empty(1024, np.int64)  # the node closed before with the same hash (-1: none)
     n_start = start_eps.shape[0]
+    pool = np.empty((max(1024, 2 * n_start + 6 * fleet_size), 4), np.int32)
     pool[:n_start] = start_eps
-    top = n_start
-    near = np.empty(max(1, fleet[3].shape[0]), np.int32)
+    near = np.empty(max(1, fleet_size), np.int32)
     nodes[0, 0], nodes[0, 1], nodes[0, 2], nodes[0, 3], nodes[0, 4], nodes[0, 5] = sx, sy, course0, t0, 0, -1
     nodes[0, 6], nodes[0, 7] = 0, n_start
-    count = 1
     t_min = last_visit + 1.0 if stay else 0.0
     h0 = float(abs(sx - tx) + abs(sy - ty))
     if t_min - t0 > h0:
@@ -302,20 +339,75 @@ def search(  # type: ignore[no-untyped-def]
     heap_g = np.empty(1024, np.int64)
     heap_n = np.empty(1024, np.int64)
     heap_f[0], heap_g[0], heap_n[0] = t0 + weight * h0, -t0, 0
-    size = 1
-    closed = Dict.empty(key_type=types.int64, value_type=types.int64)
-    chain = np.empty(1024, np.int64)
+    closed = np.full((1024, 2), -1, np.int64)  # the closed set: state hash -> the last node closed with it
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
-    resume_at = Dict.empty(key_type=types.int64, value_type=types.int64)
+    rows = 8
+    while rows < 2 * fx.shape[0]:
+        rows *= 2
+    resume_at = np.full((rows, 2), -1, np.int64)
     resume_next = np.full(fx.shape[0], -1, np.int64)
+    n_resume = 0
     for k in range(fx.shape[0] - 2, max(after, t0), -1):
         key = fy[k] * width + fx[k]
-        resume_next[k] = resume_at[key] if key in resume_at else -1
-        resume_at[key] = k
-    checks = tail_checks if len(resume_at) > 0 and rules else 0
-    blocked_to = after
-    expansions = 0
+        i = _slot(resume_at, key)
+        resume_next[k] = resume_at[i, 1]
+        resume_at[i, 0], resume_at[i, 1] = key, k
+        n_resume += 1
+    state = np.zeros(7, np.int64)
+    state[_SIZE], state[_COUNT], state[_TOP] = 1, 1, n_start
+    state[_CHECKS] = tail_checks if n_resume > 0 and rules else 0
+    state[_BLOCKED_TO] = after
+    while True:
+        found, c, best, npen, more = _expand(
+            fleet, sizes, water, stay, me, t_static, tx, ty, t_min, last_visit, strict, rules, fx, fy, limit,
+            penalty, weight, nodes, chain, pool, near, heap_f, heap_g, heap_n, closed, resume_at, resume_next, state,
+        )  # fmt: skip
+        if found != _NEED_ROOM:
+            break
+        if state[_COUNT] + 5 > nodes.shape[0]:
+            bigger = np.empty((2 * nodes.shape[0], 10), np.int64)
+            bigger[: state[_COUNT]] = nodes[: state[_COUNT]]
+            nodes, chain = bigger, grown(chain)
+        if state[_SIZE] + 5 > heap_f.shape[0]:
+            heap_f, heap_g, heap_n = grown(heap_f), grown(heap_g), grown(heap_n)
+        if state[_TOP] + 6 * fleet_size > pool.shape[0]:
+            pool = _room(pool, state[_TOP], 6 * fleet_size)
+        if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
+            closed = _rehashed(closed)
+    if found == 0:
+        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS]
+    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS]
+
+
+@njit(cache=True)
+def _expand(  # type: ignore[no-untyped-def]
+    fleet, sizes, water, stay, me, t_static, tx, ty, t_min, last_visit, strict, rules, fx, fy, limit,
+    penalty, weight, nodes, chain, pool, near, heap_f, heap_g, heap_n, closed, resume_at, resume_next, state,
+):  # fmt: skip
+    """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
+    ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
+    no room for one more expansion (before it starts: ``search`` grows them and runs this again).
+    It works on borrowed views of its arrays (:mod:`.borrowed`: its caller holds them)."""
+    xs, ys, courses, ends, nxt, head = fleet
+    fleet = (borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head))
+    water, fx, fy, near, pool = borrowed(water), borrowed(fx), borrowed(fy), borrowed(near), borrowed(pool)
+    nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
+    heap_f, heap_g, heap_n = borrowed(heap_f), borrowed(heap_g), borrowed(heap_n)
+    resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
+    width, height = water.shape
+    fleet_size = fleet[3].shape[0]
+    size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
+    expansions, checks, blocked_to, n_closed = state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED]
+    found, found_node, found_k, found_pen, found_more = 0, -1, -1, 0, 0
     while size > 0 and expansions < limit:
+        if (
+            count + 5 > nodes.shape[0]
+            or size + 5 > heap_f.shape[0]
+            or top + 6 * fleet_size > pool.shape[0]
+            or 2 * (n_closed + 1) > closed.shape[0]
+        ):
+            found = _NEED_ROOM
+            break
         n = heap_n[0]
         size -= 1
         if size > 0:
@@ -323,7 +415,6 @@ def search(  # type: ignore[no-untyped-def]
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
-            pool = _room(pool, top, near.shape[0])
             m, breaches = _step(
                 fleet, sizes, stay, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
             )
@@ -339,7 +430,8 @@ def search(  # type: ignore[no-untyped-def]
             for c in range(4):
                 hsh = hsh * 1_000_037 + pool[e0 + i, c]
         nodes[n, 8], nodes[n, 9] = tf, n_key
-        m = closed[hsh] if hsh in closed else -1
+        row = _slot(closed, hsh)
+        m = closed[row, 1]
         first_m = m
         dup = False
         while m >= 0:
@@ -349,12 +441,10 @@ def search(  # type: ignore[no-untyped-def]
             m = chain[m]
         if dup:
             continue
-        if n >= chain.shape[0]:
-            bigger = np.empty(max(chain.shape[0] * 2, n + 1), np.int64)
-            bigger[: chain.shape[0]] = chain
-            chain = bigger
         chain[n] = first_m
-        closed[hsh] = n
+        if first_m < 0:
+            n_closed += 1
+        closed[row, 0], closed[row, 1] = hsh, n
         expansions += 1
         for o in range(5):
             if h == _FREE:
@@ -378,47 +468,43 @@ def search(  # type: ignore[no-untyped-def]
                 continue
             at_goal = nx == tx and ny == ty
             key = ny * width + nx
-            resumable = checks > 0 and key in resume_at
+            resumable, resume_row = False, -1
+            if checks > 0:
+                resume_row = _slot(resume_at, key)
+                resumable = resume_at[resume_row, 1] >= 0
             judged, m, breaches = True, 0, 0
             if nh == _FREE or not rules:
                 pass
             elif not strict or at_goal or resumable:
-                pool = _room(pool, top, near.shape[0])
                 m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
                 if breaches and strict:
                     continue
             else:
                 judged = False
             npen = pen + penalty * breaches
-            if count + 1 > nodes.shape[0]:
-                grown2 = np.empty((nodes.shape[0] * 2, 10), np.int64)
-                grown2[:count] = nodes[:count]
-                nodes = grown2
             c = count
             nodes[c, 0], nodes[c, 1], nodes[c, 2], nodes[c, 3], nodes[c, 4], nodes[c, 5] = nx, ny, nh, t + 1, npen, n
             nodes[c, 6], nodes[c, 7] = top, (m if judged else -1)
             if judged:
                 top += m
             if at_goal and nh != _FREE and (not stay or last_visit < t + 1):
-                return FOUND_GOAL, _cells(nodes, c), -1, npen, 0, expansions
+                found, found_node, found_pen = FOUND_GOAL, c, npen
+                break
             if resumable and nh != _FREE:
                 best = -1
-                k = resume_at[key]
+                k = resume_at[resume_row, 1]
                 while k >= 0:
                     if k > blocked_to and (best < 0 or abs(t + 1 - k) < abs(t + 1 - best)):
                         best = k  # ascending, so a tie keeps the earlier
                     k = resume_next[k]
                 if best >= 0:
                     checks -= 1
-                    pool, near, more, stop = _tail_clear(
+                    more, stop = _tail_clear(
                         fleet,
                         sizes,
                         stay,
                         me,
-                        pool,
-                        top,
-                        top - m,
-                        m,
+                        pool[top - m : top],
                         nx,
                         ny,
                         nh,
@@ -431,18 +517,21 @@ def search(  # type: ignore[no-untyped-def]
                         near,
                     )
                     if stop < 0:
-                        return FOUND_RESUME, _cells(nodes, c), best, npen, more, expansions
+                        found, found_node, found_k, found_pen, found_more = FOUND_RESUME, c, best, npen, more
+                        break
                     blocked_to = max(blocked_to, best + stop)
             count += 1
             g = t + 1 + npen
             hh = float(abs(nx - tx) + abs(ny - ty))
             if t_min - t - 1 > hh:
                 hh = t_min - t - 1
-            if size == heap_f.shape[0]:
-                heap_f, heap_g, heap_n = grown(heap_f), grown(heap_g), grown(heap_n)
             sift_up(heap_f, heap_g, heap_n, size, g + weight * hh, -g, c)
             size += 1
-    return 0, np.empty((0, 2), np.int64), -1, 0, 0, expansions
+        if found > 0:
+            break
+    state[_SIZE], state[_COUNT], state[_TOP] = size, count, top
+    state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED] = expansions, checks, blocked_to, n_closed
+    return found, found_node, found_k, found_pen, found_more
 
 
 @njit(cache=True)
