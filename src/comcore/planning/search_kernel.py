@@ -97,13 +97,13 @@ def _at(xs, ys, end, stay, t):  # type: ignore[no-untyped-def]
     return _GONE, _GONE
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _occupied(fleet, sizes, stay, me, x, y, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t``."""
     return _there(fleet, sizes, stay, me, x, y, t, False, 0, 0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):  # type: ignore[no-untyped-def]
     """Whether a vessel other than ``me`` moves from ``(nx, ny)`` to ``(x, y)`` between ``t`` and ``t + 1``."""
     return _there(fleet, sizes, stay, me, nx, ny, t, True, x, y)
@@ -132,7 +132,7 @@ def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-un
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
     """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out`` (room for the whole
     fleet), in rank order; how many."""
@@ -162,7 +162,7 @@ def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
     step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]`` (room for
