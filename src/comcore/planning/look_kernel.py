@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, pair_problems
+from comcore.planning.search_kernel import _CQ, _GONE, _cell_at, _near, pair_problems
 
 __all__ = [
     "BAD_MOVE",
@@ -36,6 +36,7 @@ __all__ = [
     "fleet_first_problems",
     "fleet_in_range",
     "rank_pair_problems",
+    "vessel_pairs",
 ]
 
 #: ``courses(...)[0]`` when the plan has a move that is not to a 4-neighbour (``Track`` raises then).
@@ -207,5 +208,70 @@ def rank_pair_problems(xs, ys, cs, ends, stay, pa, pb, cuts, ts, first_only):  #
 @njit(cache=True)
 def _grown_rows(a, n, need):  # type: ignore[no-untyped-def]
     out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
+    out[:n] = a[:n]
+    return out
+
+
+@njit(cache=True)
+def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_cuts, kept_ts):  # type: ignore[no-untyped-def]
+    """The watch's scan of the vessel of rank ``me`` after her plan changed, in one call: every other
+    vessel within range of her at steps ``first..last`` (``search_kernel.in_range``'s answer), with
+    the steps kept from before ``first`` (vessel ``kept_w[i]`` at ``kept_ts[kept_cuts[i]:kept_cuts[i +
+    1]]``) ahead of them, and each pair's first problem (``pair_problems``) on all its steps.
+
+    Returns ``(partners, cuts, steps, rows)``: the other vessels' ranks ascending, partner ``k``'s
+    steps ``steps[cuts[k]:cuts[k + 1]]`` ascending, and ``rows[k]`` the pair's first problem (kind
+    ``NO_PROBLEM``, 0, for none). Both vessels' plans are read from the fleet arrays."""
+    xs, ys, courses, ends, nxt, head = fleet
+    n_fleet = ends.shape[0]
+    near = np.empty(max(1, n_fleet), np.int32)
+    counts = np.zeros(n_fleet + 1, np.int64)
+    for i in range(kept_w.shape[0]):
+        counts[kept_w[i]] += kept_cuts[i + 1] - kept_cuts[i]
+    found_w = np.empty(256, np.int64)  # (step order, then rank order: in_range's)
+    found_t = np.empty(256, np.int64)
+    n = 0
+    for t in range(first, last + 1):
+        x, y = _cell_at(xs, ys, ends, stay, me, t)
+        if x == _GONE:
+            continue  # she has left
+        m = _near(fleet, sizes, stay, me, x, y, t, near)
+        if n + m > found_w.shape[0]:
+            found_w, found_t = _grown(found_w, n, n + m), _grown(found_t, n, n + m)
+        for j in range(m):
+            found_w[n], found_t[n] = near[j], t
+            counts[near[j]] += 1
+            n += 1
+    partners = np.flatnonzero(counts[:n_fleet])
+    cuts = np.zeros(partners.shape[0] + 1, np.int64)
+    at = np.full(n_fleet, -1, np.int64)  # a partner's next free place in `steps`
+    for k in range(partners.shape[0]):
+        cuts[k + 1] = cuts[k] + counts[partners[k]]
+        at[partners[k]] = cuts[k]
+    steps = np.empty(cuts[-1], np.int64)
+    for i in range(kept_w.shape[0]):  # the kept steps first (all before `first`), then those found
+        w = kept_w[i]
+        for j in range(kept_cuts[i], kept_cuts[i + 1]):
+            steps[at[w]] = kept_ts[j]
+            at[w] += 1
+    for i in range(n):
+        w = found_w[i]
+        steps[at[w]] = found_t[i]
+        at[w] += 1
+    rows = np.zeros((partners.shape[0], 6), np.int64)
+    for k in range(partners.shape[0]):
+        a, b = min(me, partners[k]), max(me, partners[k])
+        found = pair_problems(
+            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b],
+            stay, steps[cuts[k] : cuts[k + 1]], True,
+        )  # fmt: skip
+        if found.shape[0]:
+            rows[k] = found[0]
+    return partners, cuts, steps, rows
+
+
+@njit(cache=True)
+def _grown(a, n, need):  # type: ignore[no-untyped-def]
+    out = np.empty(max(2 * a.shape[0], need), a.dtype)
     out[:n] = a[:n]
     return out

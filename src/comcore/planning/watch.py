@@ -187,15 +187,33 @@ class ProblemWatch:
         index.ensure_built()  # (before the horizon is read: entering the plans sets it)
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
-        found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
-        if found and compiled.on():  # every pair judged in one call
-            pairs = [(v, w) if v < w else (w, v) for w in found]
-            judged = {row[0]: row[1:] for row in _rank_pair_rows(index, pairs, list(found.values()), first_only=True)}
-            for k, (pair, steps) in enumerate(zip(pairs, found.values(), strict=True)):
-                self._record(pair, steps, judged.get(k, _NONE))
+        if compiled.on():  # the scan and every pair's judgement in one call
+            self._scan_compiled(v, since, last, kept if kept is not None else {})
             return
+        found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
         for w, steps in found.items():
             self._record((v, w) if v < w else (w, v), steps)
+
+    def _scan_compiled(self, v: str, since: int, last: int, kept: dict[str, list[int]]) -> None:
+        """:meth:`_scan` by :func:`look_kernel.vessel_pairs` on the fleet arrays."""
+        import numpy as np
+
+        from comcore.planning import look_kernel  # (numba: imported on first use)
+        from comcore.planning.fleet_arrays import arrays_of
+
+        fleet = arrays_of(self.index)
+        rank, ids = fleet.rank, fleet.ids
+        kept_w = np.array([rank[w] for w in kept], np.int64)
+        kept_cuts = np.zeros(len(kept) + 1, np.int64)
+        np.cumsum([len(ts) for ts in kept.values()], out=kept_cuts[1:])
+        kept_ts = np.fromiter(chain.from_iterable(kept.values()), np.int64, int(kept_cuts[-1]))
+        partners, cuts, steps, rows = look_kernel.vessel_pairs(
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], since, last, kept_w, kept_cuts, kept_ts
+        )
+        at, all_steps = cuts.tolist(), steps.tolist()
+        for k, (w, row) in enumerate(zip(partners.tolist(), rows.tolist(), strict=True)):
+            wid = ids[w]
+            self._record((v, wid) if v < wid else (wid, v), all_steps[at[k] : at[k + 1]], row)
 
     def _record(self, pair: Pair, steps: list[int], row: list[int] | None = None) -> None:
         """Enter ``pair`` with its in-range ``steps`` and its first problem (judged here, unless
@@ -369,7 +387,6 @@ def _order(p: Problem) -> tuple:  # type: ignore[type-arg]
 
 # The kinds of search_kernel.pair_problems' rows (that module imports numba: not imported here).
 NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
-_NONE = [NO_PROBLEM, 0, 0, 0, 0, 0]  # a row for no problem
 _RULES = ((1, "14", "starboard"), (2, "15", "ahead"), (4, "17", "stand-on"))  # search_kernel's breach bits
 
 
