@@ -140,8 +140,7 @@ class FleetArrays:
 
     def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
         xs, ys, _ = track.arrays()
-        x0, y0 = self.x0, self.y0
-        return bool(xs.min() >= x0 and ys.min() >= y0 and xs.max() < x0 + self.width and ys.max() < y0 + self.height)
+        return _within(xs, ys, self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
 
     def _last_step(self, r: int, horizon: int) -> int:
         return horizon if self.stay else min(int(self.ends[r]), horizon)
@@ -176,6 +175,16 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
                     p = nxt[p]
                 nxt[p] = nxt[e]
             nxt[e] = -1
+
+
+@njit(cache=True)
+def _within(xs, ys, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
+    """Whether every cell ``(xs[i], ys[i])`` is in the box ``x0 <= x < x1``, ``y0 <= y < y1`` (one
+    call: four numpy reductions of a short plan cost ten times more)."""
+    for i in range(xs.shape[0]):
+        if not (x0 <= xs[i] < x1 and y0 <= ys[i] < y1):
+            return False
+    return True
 
 
 @njit(cache=True)

@@ -205,7 +205,8 @@ class ProblemWatch:
         rank, ids = fleet.rank, fleet.ids
         kept_w = np.array([rank[w] for w in kept], np.int64)
         kept_cuts = np.zeros(len(kept) + 1, np.int64)
-        np.cumsum([len(ts) for ts in kept.values()], out=kept_cuts[1:])
+        if kept:
+            np.cumsum([len(ts) for ts in kept.values()], out=kept_cuts[1:])
         kept_ts = np.fromiter(chain.from_iterable(kept.values()), np.int64, int(kept_cuts[-1]))
         partners, cuts, steps, rows = look_kernel.vessel_pairs(
             fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], since, last, kept_w, kept_cuts, kept_ts
