@@ -72,8 +72,7 @@ class FleetArrays:
         x1, y1 = self.x0 + self.width, self.y0 + self.height
         for tr in index.tracks.values():  # zones for every cell of the plans (a plan off the grid too)
             xs, ys, _ = tr.arrays()
-            self.x0, self.y0 = min(self.x0, int(xs.min())), min(self.y0, int(ys.min()))
-            x1, y1 = max(x1, int(xs.max()) + 1), max(y1, int(ys.max()) + 1)
+            self.x0, self.y0, x1, y1 = _box(xs, ys, self.x0, self.y0, x1, y1)
         self.width, self.height = x1 - self.x0, y1 - self.y0
         self.shift = shift = zone_shift(self.width, self.height, len(self.ids), MIN_SHIFT)
         self.zones_x = ((self.width - 1) >> shift) + 1
@@ -175,6 +174,15 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
                     p = nxt[p]
                 nxt[p] = nxt[e]
             nxt[e] = -1
+
+
+@njit(cache=True)
+def _box(xs, ys, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
+    """The box ``x0 <= x < x1``, ``y0 <= y < y1`` grown to hold every cell ``(xs[i], ys[i])``."""
+    for i in range(xs.shape[0]):
+        x0, x1 = min(x0, xs[i]), max(x1, xs[i] + 1)
+        y0, y1 = min(y0, ys[i]), max(y1, ys[i] + 1)
+    return x0, y0, x1, y1
 
 
 @njit(cache=True)

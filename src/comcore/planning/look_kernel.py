@@ -213,11 +213,11 @@ def _grown_rows(a, n, need):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_cuts, kept_ts):  # type: ignore[no-untyped-def]
+def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_n, kept_ts):  # type: ignore[no-untyped-def]
     """The watch's scan of the vessel of rank ``me`` after her plan changed, in one call: every other
     vessel within range of her at steps ``first..last`` (``search_kernel.in_range``'s answer), with
-    the steps kept from before ``first`` (vessel ``kept_w[i]`` at ``kept_ts[kept_cuts[i]:kept_cuts[i +
-    1]]``) ahead of them, and each pair's first problem (``pair_problems``) on all its steps.
+    the steps kept from before ``first`` (vessel ``kept_w[i]``'s ``kept_n[i]`` steps, laid end to end
+    in ``kept_ts``) ahead of them, and each pair's first problem (``pair_problems``) on all its steps.
 
     Returns ``(partners, cuts, steps, rows)``: the other vessels' ranks ascending, partner ``k``'s
     steps ``steps[cuts[k]:cuts[k + 1]]`` ascending, and ``rows[k]`` the pair's first problem (kind
@@ -227,7 +227,7 @@ def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_cuts, kept_ts
     near = np.empty(max(1, n_fleet), np.int32)
     counts = np.zeros(n_fleet + 1, np.int64)
     for i in range(kept_w.shape[0]):
-        counts[kept_w[i]] += kept_cuts[i + 1] - kept_cuts[i]
+        counts[kept_w[i]] += kept_n[i]
     found_w = np.empty(256, np.int64)  # (step order, then rank order: in_range's)
     found_t = np.empty(256, np.int64)
     n = 0
@@ -249,11 +249,13 @@ def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_cuts, kept_ts
         cuts[k + 1] = cuts[k] + counts[partners[k]]
         at[partners[k]] = cuts[k]
     steps = np.empty(cuts[-1], np.int64)
+    j = 0
     for i in range(kept_w.shape[0]):  # the kept steps first (all before `first`), then those found
         w = kept_w[i]
-        for j in range(kept_cuts[i], kept_cuts[i + 1]):
+        for _ in range(kept_n[i]):
             steps[at[w]] = kept_ts[j]
             at[w] += 1
+            j += 1
     for i in range(n):
         w = found_w[i]
         steps[at[w]] = found_t[i]

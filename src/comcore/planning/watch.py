@@ -203,13 +203,11 @@ class ProblemWatch:
 
         fleet = arrays_of(self.index)
         rank, ids = fleet.rank, fleet.ids
-        kept_w = np.array([rank[w] for w in kept], np.int64)
-        kept_cuts = np.zeros(len(kept) + 1, np.int64)
-        if kept:
-            np.cumsum([len(ts) for ts in kept.values()], out=kept_cuts[1:])
-        kept_ts = np.fromiter(chain.from_iterable(kept.values()), np.int64, int(kept_cuts[-1]))
+        kept_w = np.fromiter(map(rank.__getitem__, kept), np.int64, len(kept))
+        kept_n = np.fromiter(map(len, kept.values()), np.int64, len(kept))
+        kept_ts = np.fromiter(chain.from_iterable(kept.values()), np.int64)
         partners, cuts, steps, rows = look_kernel.vessel_pairs(
-            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], since, last, kept_w, kept_cuts, kept_ts
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], since, last, kept_w, kept_n, kept_ts
         )
         at, all_steps = cuts.tolist(), steps.tolist()
         for k, (w, row) in enumerate(zip(partners.tolist(), rows.tolist(), strict=True)):
