@@ -262,7 +262,7 @@ def _slot(table, key):  # type: ignore[no-untyped-def]
     """The row of ``key`` in an open-addressing table of ``(key, value)`` rows (value -1: a free row), or
     the free row where it would go. The table's length is a power of two, never more than half full."""
     mask = table.shape[0] - 1
-    i = ((key * -7046029254386353131) >> 24) & mask  # (Fibonacci hashing: the multiplier is 2**64 / phi)
+    i = (key ^ (key >> 13) ^ (key >> 29) ^ (key >> 47)) & mask  # (shifts and xors: no multiplication to overflow)
     while table[i, 1] >= 0 and table[i, 0] != key:
         i = (i + 1) & mask
     return i
