@@ -428,7 +428,7 @@ def _expand(  # type: ignore[no-untyped-def]
         hsh = ((x * 1_000_003 + y) * 8 + h) * 1_000_033 + tf
         for i in range(n_key):
             for c in range(4):
-                hsh = hsh * 1_000_037 + pool[e0 + i, c]
+                hsh = (hsh & 0xFFFFFFFF) * 1_000_037 + (hsh >> 32) + pool[e0 + i, c]  # (< 2**63: no overflow)
         nodes[n, 8], nodes[n, 9] = tf, n_key
         row = _slot(closed, hsh)
         m = closed[row, 1]
