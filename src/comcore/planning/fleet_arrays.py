@@ -139,7 +139,8 @@ class FleetArrays:
 
     def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
         xs, ys, _ = track.arrays()
-        return _within(xs, ys, self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
+        box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
+        return _box(xs, ys, *box) == box
 
     def _last_step(self, r: int, horizon: int) -> int:
         return horizon if self.stay else min(int(self.ends[r]), horizon)
@@ -178,21 +179,12 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
 
 @njit(cache=True)
 def _box(xs, ys, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
-    """The box ``x0 <= x < x1``, ``y0 <= y < y1`` grown to hold every cell ``(xs[i], ys[i])``."""
+    """The box ``x0 <= x < x1``, ``y0 <= y < y1`` grown to hold every cell ``(xs[i], ys[i])`` (one
+    compiled pass: four numpy reductions of a short plan cost ten times more)."""
     for i in range(xs.shape[0]):
         x0, x1 = min(x0, xs[i]), max(x1, xs[i] + 1)
         y0, y1 = min(y0, ys[i]), max(y1, ys[i] + 1)
     return x0, y0, x1, y1
-
-
-@njit(cache=True)
-def _within(xs, ys, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
-    """Whether every cell ``(xs[i], ys[i])`` is in the box ``x0 <= x < x1``, ``y0 <= y < y1`` (one
-    call: four numpy reductions of a short plan cost ten times more)."""
-    for i in range(xs.shape[0]):
-        if not (x0 <= xs[i] < x1 and y0 <= ys[i] < y1):
-            return False
-    return True
 
 
 @njit(cache=True)

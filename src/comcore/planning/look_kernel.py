@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, _GONE, _cell_at, _near, pair_problems
+from comcore.planning.search_kernel import _CQ, in_range, pair_problems
 
 __all__ = [
     "BAD_MOVE",
@@ -224,24 +224,12 @@ def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_n, kept_ts): 
     ``NO_PROBLEM``, 0, for none). Both vessels' plans are read from the fleet arrays."""
     xs, ys, courses, ends, nxt, head = fleet
     n_fleet = ends.shape[0]
-    near = np.empty(max(1, n_fleet), np.int32)
+    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], first, last)
     counts = np.zeros(n_fleet + 1, np.int64)
     for i in range(kept_w.shape[0]):
         counts[kept_w[i]] += kept_n[i]
-    found_w = np.empty(256, np.int64)  # (step order, then rank order: in_range's)
-    found_t = np.empty(256, np.int64)
-    n = 0
-    for t in range(first, last + 1):
-        x, y = _cell_at(xs, ys, ends, stay, me, t)
-        if x == _GONE:
-            continue  # she has left
-        m = _near(fleet, sizes, stay, me, x, y, t, near)
-        if n + m > found_w.shape[0]:
-            found_w, found_t = _grown(found_w, n, n + m), _grown(found_t, n, n + m)
-        for j in range(m):
-            found_w[n], found_t[n] = near[j], t
-            counts[near[j]] += 1
-            n += 1
+    for i in range(found_w.shape[0]):
+        counts[found_w[i]] += 1
     partners = np.flatnonzero(counts[:n_fleet])
     cuts = np.zeros(partners.shape[0] + 1, np.int64)
     at = np.full(n_fleet, -1, np.int64)  # a partner's next free place in `steps`
@@ -256,7 +244,7 @@ def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_n, kept_ts): 
             steps[at[w]] = kept_ts[j]
             at[w] += 1
             j += 1
-    for i in range(n):
+    for i in range(found_w.shape[0]):
         w = found_w[i]
         steps[at[w]] = found_t[i]
         at[w] += 1
@@ -270,10 +258,3 @@ def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_n, kept_ts): 
         if found.shape[0]:
             rows[k] = found[0]
     return partners, cuts, steps, rows
-
-
-@njit(cache=True)
-def _grown(a, n, need):  # type: ignore[no-untyped-def]
-    out = np.empty(max(2 * a.shape[0], need), a.dtype)
-    out[:n] = a[:n]
-    return out
