@@ -210,11 +210,29 @@ def _room(pool, top, fleet_size):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
+def _walk_pool(eps, fleet_size):  # type: ignore[no-untyped-def]
+    """A pool for walking a plan step by step from the open episodes ``eps`` (first in it), with room
+    for the steps' episodes after them, whatever the step, once :func:`_rewound` keeps it so."""
+    pool = np.empty((eps.shape[0] + 2 * fleet_size + 8, 4), np.int32)
+    pool[: eps.shape[0]] = eps
+    return pool
+
+
+@njit(cache=True, inline="always")
+def _rewound(pool, e0, n_eps, top, fleet_size):  # type: ignore[no-untyped-def]
+    """``(e0, top)`` with room after ``top`` for a step's episodes (one per vessel at most): the open
+    ones moved to the front of the pool when short (a walk keeps no earlier step's)."""
+    if top + fleet_size > pool.shape[0]:
+        pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
+        return 0, n_eps
+    return e0, top
+
+
+@njit(cache=True)
 def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_after, strict, near):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._tail_clear along ``follow[k0:]`` from the episodes ``eps``: ``(breaches, stop)``.
     (Its steps' episodes are not kept: it works in a pool of its own.)"""
-    pool = np.empty((eps.shape[0] + 2 * near.shape[0] + 8, 4), np.int32)
-    pool[: eps.shape[0]] = eps
+    pool = _walk_pool(eps, near.shape[0])
     e0, n_eps, top = 0, eps.shape[0], eps.shape[0]
     total = 0
     n = fx.shape[0]
@@ -231,9 +249,7 @@ def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_aft
             return 0, j
         if (nx != x or ny != y) and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
             return 0, j
-        if top + near.shape[0] > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
-            pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
-            e0, top = 0, n_eps
+        e0, top = _rewound(pool, e0, n_eps, top, near.shape[0])
         m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
         if breaches and strict:
             return 0, j
@@ -577,8 +593,7 @@ def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: 
 def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._breaches: the breaches of the plan ``pxs, pys`` after step ``t0``."""
     near = np.empty(max(1, fleet[3].shape[0]), np.int32)
-    pool = np.empty((max(64, 2 * eps.shape[0]), 4), np.int32)
-    pool[: eps.shape[0]] = eps
+    pool = _walk_pool(eps, near.shape[0])
     e0, n_eps, top = 0, eps.shape[0], eps.shape[0]
     total = 0
     for t in range(t0 + 1, pxs.shape[0]):
@@ -588,10 +603,7 @@ def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: 
             course = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
         elif course == _FREE:
             continue
-        if top + near.shape[0] > pool.shape[0]:  # (the steps' episodes are not kept: start over at the front)
-            pool[:n_eps] = pool[e0 : e0 + n_eps].copy()
-            e0, top = 0, n_eps
-            pool = _room(pool, top, near.shape[0])
+        e0, top = _rewound(pool, e0, n_eps, top, near.shape[0])
         m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
         e0, n_eps, top = top, m, top + m
         total += breaches
