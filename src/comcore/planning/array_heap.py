@@ -3,6 +3,9 @@
 ``heapq`` on the Python searches' tuple entries pops in the order of the tuples; these pop in
 the same order (every entry's ``n`` is unique, so the order is total and the two heaps agree
 whatever their shapes). ``f`` may be a float (the space-time search) or an integer (phase 1).
+
+Also the compiled loops' one way of growing an array that is full: :func:`grown` (1-d, doubled)
+and :func:`grown_rows` (2-d, its first rows kept).
 """
 
 from __future__ import annotations
@@ -10,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["before", "sift_up", "sift_down", "grown"]
+__all__ = ["before", "sift_up", "sift_down", "grown", "grown_rows"]
 
 
 @njit(cache=True, inline="always")
@@ -51,4 +54,12 @@ def sift_down(hf, hg, hn, size, f, g, n):  # type: ignore[no-untyped-def]
 def grown(a):  # type: ignore[no-untyped-def]
     out = np.empty(2 * a.shape[0], a.dtype)
     out[: a.shape[0]] = a
+    return out
+
+
+@njit(cache=True)
+def grown_rows(a, n, need):  # type: ignore[no-untyped-def]
+    """A 2-d array of at least ``need`` rows (twice ``a``'s at least) with ``a``'s first ``n`` rows."""
+    out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
+    out[:n] = a[:n]
     return out

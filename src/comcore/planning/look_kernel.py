@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from comcore.planning.array_heap import grown_rows
 from comcore.planning.fleet_arrays import zone_shift
 from comcore.planning.search_kernel import _CQ, in_range, pair_problems
 
@@ -197,19 +198,12 @@ def rank_pair_problems(xs, ys, cs, ends, stay, pa, pb, cuts, ts, first_only):  #
             xs[a], ys[a], cs[a], ends[a], xs[b], ys[b], cs[b], ends[b], stay, ts[cuts[k] : cuts[k + 1]], first_only
         )
         if n + rows.shape[0] > out.shape[0]:
-            out = _grown_rows(out, n, n + rows.shape[0])
+            out = grown_rows(out, n, n + rows.shape[0])
         for i in range(rows.shape[0]):
             out[n, 0] = k
             out[n, 1:] = rows[i]
             n += 1
     return out[:n]
-
-
-@njit(cache=True)
-def _grown_rows(a, n, need):  # type: ignore[no-untyped-def]
-    out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
-    out[:n] = a[:n]
-    return out
 
 
 @njit(cache=True)

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from comcore.planning.array_heap import grown, sift_down, sift_up
+from comcore.planning.array_heap import grown, grown_rows, sift_down, sift_up
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
@@ -202,11 +202,7 @@ def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near
 @njit(cache=True)
 def _room(pool, top, fleet_size):  # type: ignore[no-untyped-def]
     """``pool``, grown if it has no room for a step's episodes (one per vessel at most) after ``top``."""
-    if top + fleet_size <= pool.shape[0]:
-        return pool
-    bigger = np.empty((max(2 * pool.shape[0], top + fleet_size), 4), np.int32)
-    bigger[:top] = pool[:top]
-    return bigger
+    return pool if top + fleet_size <= pool.shape[0] else grown_rows(pool, top, top + fleet_size)
 
 
 @njit(cache=True)
@@ -381,9 +377,7 @@ def search(  # type: ignore[no-untyped-def]
         if found != _NEED_ROOM:
             break
         if state[_COUNT] + 5 > nodes.shape[0]:
-            bigger = np.empty((2 * nodes.shape[0], 10), np.int64)
-            bigger[: state[_COUNT]] = nodes[: state[_COUNT]]
-            nodes, chain = bigger, grown(chain)
+            nodes, chain = grown_rows(nodes, state[_COUNT], 0), grown(chain)
         if state[_SIZE] + 5 > heap_f.shape[0]:
             heap_f, heap_g, heap_n = grown(heap_f), grown(heap_g), grown(heap_n)
         if state[_TOP] + 6 * fleet_size > pool.shape[0]:
