@@ -425,7 +425,9 @@ def test_after_a_large_solve_every_loop_runs_compiled():
             compiled_switch.prefer(before)
 
 
-def _alive_mirrors(gc):  # type: ignore[no-untyped-def]
+def _alive_mirrors() -> int:
+    import gc
+
     # (type(), not isinstance(): a dead weakref.proxy among the objects raises on isinstance)
     return sum(type(o) is fleet_arrays.FleetArrays for o in gc.get_objects())
 
@@ -448,8 +450,8 @@ def test_the_arrays_die_with_their_index():
         if was:
             gc.enable()
     with compiled(True):
-        before = _alive_mirrors(gc)
+        before = _alive_mirrors()
         for _ in range(3):
             solve(sc)
-        after = _alive_mirrors(gc)
+        after = _alive_mirrors()
     assert after <= before
