@@ -17,7 +17,7 @@ from comcore.errors import NoPathError
 from comcore.model import AtGoal, Grid, Heading, Vessel
 from comcore.model.geometry import DELTAS
 from comcore.planning import compiled as compiled_switch
-from comcore.planning import spacetime
+from comcore.planning import path_arrays, spacetime
 from comcore.planning.astar import HeadingAStar, plan_all
 from comcore.planning.close_quarters import step_violations
 from comcore.planning.occupancy import FleetIndex
@@ -270,7 +270,15 @@ def test_a_search_finds_the_same_plan_compiled(seed, side, n, land, at_goal, mod
     def planner():
         return spacetime.SpaceTimePlanner(sc.grid, index, headings, at_goal, exclude=me.id)
 
-    python, fast = _both(planner, me, prefix, **kw)
+    with path_arrays.kept():  # as in a solve: the compiled search notes the arrays of the plan it makes
+        python, fast = _both(planner, me, prefix, **kw)
+        found = fast[0]
+        if found is not None and found[0] is not prefix:
+            noted = path_arrays._noted(found[0])  # (a plan made, not the prefix handed back)
+            assert noted is not None
+            xs, ys = noted
+            assert (xs.tolist(), ys.tolist()) == ([x for x, _ in found[0]], [y for _, y in found[0]])
+            assert xs.dtype == ys.dtype == "int64" and xs.flags.c_contiguous and ys.flags.c_contiguous
     assert fast == python
 
 
@@ -326,11 +334,15 @@ def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):
         vessel = Vessel(f"v{k}", start, goal, heading)
         got = []
         for on in (False, True):
-            with compiled(on):
+            with compiled(on), path_arrays.kept():
                 try:
                     got.append(HeadingAStar().find_path(grid, vessel))
                 except NoPathError as exc:
                     got.append(str(exc))
+                noted = path_arrays._noted(got[-1])  # (the compiled search notes its path's arrays)
+            assert (noted is not None) == (on and not isinstance(got[-1], str) and start != goal)
+            if noted is not None:
+                assert [a.tolist() for a in noted] == [[x for x, _ in got[-1]], [y for _, y in got[-1]]]
         assert got[0] == got[1]
 
 

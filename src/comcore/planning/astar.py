@@ -25,7 +25,7 @@ from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS
 from comcore.model.grid import Grid
 from comcore.model.vessel import Vessel
-from comcore.planning import compiled
+from comcore.planning import compiled, path_arrays
 
 __all__ = ["PathFinder", "HeadingAStar", "plan_all"]
 
@@ -97,7 +97,9 @@ class HeadingAStar:
         )  # fmt: skip
         if not len(cells):
             raise _no_path(vessel)
-        return tuple(map(tuple, cells.tolist()))
+        path = tuple(map(tuple, cells.tolist()))
+        path_arrays.note(path, cells[:, 0].copy(), cells[:, 1].copy())  # (read again by the watch and the index)
+        return path
 
 
 def _no_path(vessel: Vessel) -> NoPathError:

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import lru_cache
-from itertools import chain
 
 import numpy as np
 
 from comcore.model.conflict import Path
 from comcore.model.grid import Grid
+from comcore.planning.path_arrays import flat_arrays
 
 __all__ = ["flat", "water_of", "cells_ok", "moves_ok", "any_conflict"]
 
@@ -30,9 +30,8 @@ def flat(paths: Sequence[Path]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     loops read too)."""
     offsets = np.zeros(len(paths) + 1, np.int64)
     np.cumsum(np.fromiter(map(len, paths), np.int64, len(paths)), out=offsets[1:])
-    total = int(offsets[-1])
-    cells = np.fromiter(chain.from_iterable(chain.from_iterable(paths)), np.int64, 2 * total)
-    return cells[0::2].copy(), cells[1::2].copy(), offsets
+    xs, ys = flat_arrays(paths)  # (the arrays a compiled search noted with its paths, if it did)
+    return xs, ys, offsets
 
 
 @lru_cache(maxsize=8)

@@ -26,7 +26,7 @@ from comcore.errors import ComcoreError
 from comcore.model.conflict import Path
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Node, Solution, Status, Unresolved
-from comcore.planning import compiled
+from comcore.planning import compiled, path_arrays
 from comcore.planning.astar import PathFinder, plan_all
 from comcore.planning.collector import collector_paused
 from comcore.planning.conflicts import earliest_conflict
@@ -77,7 +77,7 @@ def solve(
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
     compiled.consider(len(scenario.vessels))
-    with collector_paused():
+    with collector_paused(), path_arrays.kept():
         return _solve(scenario, method, path_finder, max_iterations, max_expansions)
 
 

@@ -43,7 +43,7 @@ from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
-from comcore.planning import compiled
+from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import CODE_OF_TURN, NOT_JUDGED, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track, xy_arrays
@@ -272,14 +272,14 @@ class SpaceTimePlanner:
         me = fleet.rank[self.exclude] if self.exclude is not None else -1
         t0 = len(prefix) - 1
         (sx, sy), course0 = prefix[-1], _FREE if course is None else int(course)
+        oxs, oys, ocourses = own.arrays()  # (`own.path` begins with the prefix)
         if course is None:
             eps = np.empty((0, 4), np.int32)
         else:
-            oxs, oys, ocourses = own.arrays()
             eps = search_kernel.episodes_along(args, sizes, self.stay, me, oxs, oys, ocourses, t0)
         if prefix[-1] == vessel.goal and self._goal_ok(vessel.goal, t0):
             return prefix, 0
-        fx, fy = xy_arrays(follow if follow is not None else ())
+        fx, fy = (oxs, oys) if follow is own.path else xy_arrays(follow if follow is not None else ())
         last_visit = float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0
         found, cells, k, npen, more, expansions = search_kernel.search(
             args,
@@ -306,12 +306,18 @@ class SpaceTimePlanner:
         if not found:
             return None
         path = prefix + tuple(map(tuple, cells.tolist()))
+        xs, ys = (oxs[: t0 + 1], cells[:, 0]), (oys[: t0 + 1], cells[:, 1])
         if found == search_kernel.FOUND_RESUME:
             assert follow is not None
-            return path + follow[k + 1 :], npen // PENALTY + more
+            path += follow[k + 1 :]
+            xs, ys = (*xs, fx[k + 1 :]), (*ys, fy[k + 1 :])
+        xs, ys = np.concatenate(xs), np.concatenate(ys)
+        path_arrays.note(path, xs, ys)  # (the index and the watch read them next)
+        if found == search_kernel.FOUND_RESUME:
+            return path, npen // PENALTY + more
         if rules:
             return path, npen // PENALTY
-        breaches = search_kernel.breaches_along(args, sizes, self.stay, me, *xy_arrays(path), t0, course0, eps)
+        breaches = search_kernel.breaches_along(args, sizes, self.stay, me, xs, ys, t0, course0, eps)
         return path, int(breaches)
 
     def _tail_clear(

@@ -20,11 +20,10 @@ plan the same way.
 
 from __future__ import annotations
 
-from itertools import chain
-
 from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
+from comcore.planning.path_arrays import xy_arrays
 
 __all__ = ["Track", "courses_of", "xy_arrays"]
 
@@ -124,11 +123,3 @@ def courses_of(path: Path, heading: Heading | None) -> list[Heading | None]:
             px, py = x, y
         courses.append(cur)
     return courses
-
-
-def xy_arrays(path: Path) -> tuple:  # type: ignore[type-arg]
-    """``(xs, ys)`` of a path as contiguous numpy int64 arrays (numpy imported here, not with comcore)."""
-    import numpy as np
-
-    flat = np.fromiter(chain.from_iterable(path), np.int64, 2 * len(path))
-    return flat[0::2].copy(), flat[1::2].copy()

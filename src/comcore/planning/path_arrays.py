@@ -1,0 +1,105 @@
+"""The cell arrays of the paths the compiled searches make, kept beside them while a solve runs.
+
+A compiled search (phase 1's A*, the space-time search) finds a path as arrays of cells and
+hands it on as a tuple of cells, the planner's currency; the fleet arrays, the watch's first
+look and the validator then need those cells as arrays again, and laying a tuple of tuples
+out in numpy costs ~30 ns a cell of Python iteration: 7 % of a solve of 1000 vessels on
+256 × 256 and 10–15 % of ten vessels on 64 × 64 or 128 × 128 (measured, docs/bench.md). So
+while a solve runs (:func:`kept`), a kernel notes each path it makes with its arrays
+(:func:`note`), and :func:`xy_arrays` answers from the note when asked about that very
+object.
+
+The notes are keyed by the path's identity and checked with ``is`` (an entry holds its path,
+so the id cannot be reused while it is there); the arrays are read, never written. They are
+bounded (:data:`MOST_CELLS` cells, the oldest dropped first) and emptied when the outermost
+solve returns, in whatever thread: a speed-up only — a path without a note is laid out as
+before, to the same arrays.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from itertools import chain
+from typing import Any
+
+from comcore.model.conflict import Path
+
+__all__ = ["kept", "note", "xy_arrays", "flat_arrays", "MOST_CELLS"]
+
+#: The notes hold at most this many cells in all (a path counts its length): beyond, the oldest go.
+MOST_CELLS = 1 << 21
+
+_lock = threading.Lock()
+_depth = 0
+_notes: dict[int, tuple[Path, Any, Any]] = {}  # id(path) -> (path, xs, ys), oldest first
+_cells = 0
+
+
+@contextmanager
+def kept() -> Iterator[None]:
+    """Keep the notes of the paths made in the block (nested and concurrent blocks share them)."""
+    global _depth, _cells
+    with _lock:
+        _depth += 1
+    try:
+        yield
+    finally:
+        with _lock:
+            _depth -= 1
+            if _depth == 0:
+                _notes.clear()
+                _cells = 0
+
+
+def note(path: Path, xs: Any, ys: Any) -> None:
+    """``xs, ys`` (contiguous int64 arrays, not to be written to) are ``path``'s cells: note them
+    if a solve is under way (:func:`kept`)."""
+    global _cells
+    if not _depth:
+        return
+    with _lock:
+        if not _depth:
+            return
+        old = _notes.pop(id(path), None)
+        if old is not None:
+            _cells -= len(old[0])
+        _notes[id(path)] = (path, xs, ys)
+        _cells += len(path)
+        while _cells > MOST_CELLS and len(_notes) > 1:
+            oldest = _notes.pop(next(iter(_notes)))
+            _cells -= len(oldest[0])
+
+
+def _noted(path: Path) -> tuple[Any, Any] | None:
+    entry = _notes.get(id(path))
+    return (entry[1], entry[2]) if entry is not None and entry[0] is path else None
+
+
+def xy_arrays(path: Path) -> tuple[Any, Any]:
+    """``(xs, ys)`` of a path as contiguous numpy int64 arrays: the noted ones, else laid out now
+    (numpy imported here, not with comcore)."""
+    found = _noted(path)
+    if found is not None:
+        return found
+    import numpy as np
+
+    cells = np.fromiter(chain.from_iterable(path), np.int64, 2 * len(path))
+    return cells[0::2].copy(), cells[1::2].copy()
+
+
+def flat_arrays(paths: Sequence[Path]) -> tuple[Any, Any]:
+    """``(xs, ys)`` of ``paths`` laid end to end: from the notes where most paths have one, else in
+    one pass (a call per path costs more than it saves on short paths)."""
+    import numpy as np
+
+    found = [_noted(p) for p in paths]
+    missing = sum(f is None for f in found)
+    if missing * 2 > len(paths):
+        cells = np.fromiter(chain.from_iterable(chain.from_iterable(paths)), np.int64, 2 * sum(map(len, paths)))
+        return cells[0::2].copy(), cells[1::2].copy()
+    pairs = [f if f is not None else xy_arrays(p) for f, p in zip(found, paths, strict=True)]
+    if not pairs:
+        return np.empty(0, np.int64), np.empty(0, np.int64)
+    return np.concatenate([xs for xs, _ in pairs]), np.concatenate([ys for _, ys in pairs])
