@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import compress, count
+from operator import eq, ne
 from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
@@ -142,16 +144,15 @@ class Splice:
 
 def holds(path: Path) -> tuple[int, ...]:
     """The steps ``t`` at which a vessel holds her cell (``path[t] == path[t-1]``): speed changes."""
-    return tuple(t for t in range(1, len(path)) if path[t] == path[t - 1])
+    return tuple(compress(count(1), map(eq, path[1:], path)))  # (the loop in C: a plan is read whole)
 
 
 def first_action(old: Path, new: Path) -> str | None:
     """How ``new`` first departs from ``old``: ``starboard``, ``port`` or ``slow-down`` (``None``: same path)."""
     from comcore.model.geometry import Heading
 
-    for k in range(1, min(len(old), len(new))):
-        if old[k] == new[k]:
-            continue
+    # The first step after the start where they differ (found in C: they agree for most of their length).
+    for k in compress(count(1), map(ne, old[1:], new[1:])):
         if new[k] == new[k - 1]:
             return "slow-down"
         if old[k] == old[k - 1]:

@@ -69,10 +69,16 @@ class FleetArrays:
     def _build(self) -> None:
         index = self.index
         index.dirty.clear()
+        # Every plan end to end, by rank (one compiled pass each for the box and the entries: a
+        # call per vessel cost ten times more on a small fleet).
+        ids = sorted(index.tracks)
+        arrays = [index.tracks[v].arrays() for v in ids]
+        flat = [np.concatenate([a[k] for a in arrays]) if arrays else np.empty(0, np.int64) for k in range(3)]
+        offsets = np.zeros(len(ids) + 1, np.int64)
+        np.cumsum([len(a[0]) for a in arrays], out=offsets[1:])
         x1, y1 = self.x0 + self.width, self.y0 + self.height
-        for tr in index.tracks.values():  # zones for every cell of the plans (a plan off the grid too)
-            xs, ys, _ = tr.arrays()
-            self.x0, self.y0, x1, y1 = _box(xs, ys, self.x0, self.y0, x1, y1)
+        # Zones for every cell of the plans (a plan off the grid too).
+        self.x0, self.y0, x1, y1 = _box(flat[0], flat[1], self.x0, self.y0, x1, y1)
         self.width, self.height = x1 - self.x0, y1 - self.y0
         self.shift = shift = zone_shift(self.width, self.height, len(self.ids), MIN_SHIFT)
         self.zones_x = ((self.width - 1) >> shift) + 1
@@ -88,8 +94,8 @@ class FleetArrays:
         self.head = np.full(cap * self.zones, -1, np.int32)
         self.horizon = index.horizon
         if index._built:  # (else entered on the first sync, which builds the index)
-            for vid in sorted(index.tracks):
-                self._enter(vid)
+            ranks = np.array([self.rank[v] for v in ids], np.int64)
+            _enter_all(self.kernel_args(), self.kernel_sizes(), *flat, offsets, ranks, self.stay)
         else:
             self.horizon = -1  # the index has no tables yet: entered on the first sync after they are
 
@@ -175,6 +181,21 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
                     p = nxt[p]
                 nxt[p] = nxt[e]
             nxt[e] = -1
+
+
+@njit(cache=True)
+def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ignore[no-untyped-def]
+    """Enter plan ``k`` (cells ``offsets[k]:offsets[k + 1]`` of ``xs, ys, courses``) as vessel
+    ``ranks[k]``, in order: what :meth:`FleetArrays._enter` does for each."""
+    fxs, fys, fcourses, ends, _, _ = fleet
+    horizon = sizes[3]
+    for k in range(ranks.shape[0]):
+        r, lo = ranks[k], offsets[k]
+        end = offsets[k + 1] - lo - 1
+        for i in range(end + 1):
+            fxs[r, i], fys[r, i], fcourses[r, i] = xs[lo + i], ys[lo + i], courses[lo + i]
+        ends[r] = end
+        _link_steps(fleet, sizes, r, 0, horizon if stay else min(end, horizon), True)
 
 
 @njit(cache=True)

@@ -29,6 +29,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from itertools import groupby
+from operator import itemgetter
 from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
@@ -385,7 +387,7 @@ def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breach
 
 
 def _without_holds(path: Path) -> Path:
-    return path[:1] + tuple(c for c, before in zip(path[1:], path[:-1], strict=True) if c != before)
+    return tuple(map(itemgetter(0), groupby(path)))  # (each run of one cell once)
 
 
 def _encounter(

@@ -1,0 +1,44 @@
+"""The plan readers the reports are made of, against their plain definitions."""
+
+from __future__ import annotations
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from comcore.model.geometry import Heading
+from comcore.model.solution import first_action, holds
+from comcore.planning.repair import _without_holds
+
+from ..planning.strategies import walk, walks
+
+
+def _first_action(old, new):
+    for k in range(1, min(len(old), len(new))):
+        if old[k] == new[k]:
+            continue
+        if new[k] == new[k - 1]:
+            return "slow-down"
+        if old[k] == old[k - 1]:
+            return "speed-up"
+        was, now = Heading.between(old[k - 1], old[k]), Heading.between(new[k - 1], new[k])
+        return "starboard" if now is was.starboard else "port" if now is was.port else "other"
+    return None if old == new else "other"
+
+
+@settings(max_examples=300, deadline=None)
+@given(walks(14))
+def test_holds_and_the_plan_without_them(path):
+    assert holds(path) == tuple(t for t in range(1, len(path)) if path[t] == path[t - 1])
+    assert _without_holds(path) == path[:1] + tuple(c for t, c in enumerate(path[1:], 1) if c != path[t - 1])
+
+
+_moves = st.lists(st.sampled_from([(1, 0), (0, 1), (-1, 0), (0, -1), (0, 0)]), max_size=8)
+
+
+@settings(max_examples=400, deadline=None)
+@given(walks(10), st.integers(0, 10), _moves)
+def test_the_first_action_of_a_changed_plan(old, at, moves):
+    """``new`` keeps ``old`` up to a step, then goes its own way (holds, turns, or the same moves)."""
+    k = min(at, len(old) - 1)
+    new = old[:k] + walk(old[k], moves)
+    assert first_action(old, new) == _first_action(old, new)
