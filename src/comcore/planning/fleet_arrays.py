@@ -15,6 +15,7 @@ Only built when numba is installed (the ``fast`` extra); see :mod:`.search_kerne
 from __future__ import annotations
 
 import weakref
+from itertools import accumulate
 
 import numpy as np
 from numba import njit
@@ -58,6 +59,7 @@ class FleetArrays:
         self.ids = sorted(set(index.headings) | set(index.tracks))
         self.rank = {v: i for i, v in enumerate(self.ids)}
         self.stay = index.stay
+        index.ensure_built()  # (the horizon: entering the plans sets it)
         self._build()
 
     @property
@@ -74,8 +76,8 @@ class FleetArrays:
         ids = sorted(index.tracks)
         arrays = [index.tracks[v].arrays() for v in ids]
         flat = [np.concatenate([a[k] for a in arrays]) if arrays else np.empty(0, np.int64) for k in range(3)]
-        offsets = np.zeros(len(ids) + 1, np.int64)
-        np.cumsum([len(a[0]) for a in arrays], out=offsets[1:])
+        lengths = [len(a[0]) for a in arrays]
+        offsets = np.array([0, *accumulate(lengths)], np.int64)
         x1, y1 = self.x0 + self.width, self.y0 + self.height
         # Zones for every cell of the plans (a plan off the grid too).
         self.x0, self.y0, x1, y1 = _box(flat[0], flat[1], self.x0, self.y0, x1, y1)
@@ -84,7 +86,7 @@ class FleetArrays:
         self.zones_x = ((self.width - 1) >> shift) + 1
         self.zones = self.zones_x * (((self.height - 1) >> shift) + 1)
         n = len(self.ids)
-        longest = max((len(tr.path) for tr in index.tracks.values()), default=1)
+        longest = max(lengths, default=1)
         self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
         self.xs = np.zeros((n, cap), np.int32)
         self.ys = np.zeros((n, cap), np.int32)
@@ -93,17 +95,14 @@ class FleetArrays:
         self.next = np.full(n * cap, -1, np.int32)
         self.head = np.full(cap * self.zones, -1, np.int32)
         self.horizon = index.horizon
-        if index._built:  # (else entered on the first sync, which builds the index)
-            ranks = np.array([self.rank[v] for v in ids], np.int64)
-            _enter_all(self.kernel_args(), self.kernel_sizes(), *flat, offsets, ranks, self.stay)
-        else:
-            self.horizon = -1  # the index has no tables yet: entered on the first sync after they are
+        ranks = np.array([self.rank[v] for v in ids], np.int64)
+        _enter_all(self.kernel_args(), self.kernel_sizes(), *flat, offsets, ranks, self.stay)
 
     def sync(self) -> None:
         """Bring the arrays in step with the index: re-enter the vessels it changed."""
         index = self.index
         index.ensure_built()
-        if self.horizon < 0 or index.horizon + 1 > self.cap:
+        if index.horizon + 1 > self.cap:
             self._build()
             return
         dirty = sorted(index.dirty)

@@ -29,8 +29,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from itertools import groupby
-from operator import itemgetter
+from itertools import compress
+from operator import ne
 from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
@@ -387,7 +387,7 @@ def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breach
 
 
 def _without_holds(path: Path) -> Path:
-    return tuple(map(itemgetter(0), groupby(path)))  # (each run of one cell once)
+    return path[:1] + tuple(compress(path[1:], map(ne, path[1:], path)))  # (each run of one cell once)
 
 
 def _encounter(
