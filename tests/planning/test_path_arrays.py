@@ -6,8 +6,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from comcore.model.solution import Splice
 from comcore.planning import path_arrays
-from comcore.planning.path_arrays import flat_arrays, kept, note, xy_arrays
+from comcore.planning.path_arrays import flat_arrays, kept, note, note_splice, xy_arrays
 
 from .strategies import walks
 
@@ -64,3 +65,20 @@ def test_paths_laid_end_to_end_are_the_same_noted_or_not(paths_and_noted):
         xs, ys = flat_arrays(paths)
     assert xs.dtype == ys.dtype == np.int64
     assert (xs.tolist(), ys.tolist()) == ([x for x, _ in plain], [y for _, y in plain])
+
+
+@settings(max_examples=200, deadline=None)
+@given(walks(12), st.integers(0, 13), st.integers(0, 4), walks(4), st.booleans())
+def test_a_spliced_plan_is_noted_from_the_plan_it_changes(before, start, length, inserted, noted):
+    """Only if the plan it changes is noted; its arrays are its own cells either way."""
+    start = min(start, len(before))
+    splice = Splice("v", start, before[start : start + length], inserted)
+    after = splice.apply(before)
+    with kept():
+        if noted:
+            note(before, *_noted_arrays(before))
+        note_splice(before, start, start + len(splice.removed), inserted, after)
+        got = path_arrays._noted(after)
+        assert (got is not None) == noted
+        xs, ys = xy_arrays(after)
+    assert (xs.tolist(), ys.tolist()) == ([x for x, _ in after], [y for _, y in after])

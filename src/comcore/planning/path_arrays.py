@@ -26,7 +26,7 @@ from typing import Any
 
 from comcore.model.conflict import Path
 
-__all__ = ["kept", "note", "xy_arrays", "flat_arrays", "MOST_CELLS"]
+__all__ = ["kept", "note", "note_splice", "xy_arrays", "flat_arrays", "MOST_CELLS"]
 
 #: The notes hold at most this many cells in all (a path counts its length): beyond, the oldest go.
 MOST_CELLS = 1 << 21
@@ -70,6 +70,18 @@ def note(path: Path, xs: Any, ys: Any) -> None:
         while _cells > MOST_CELLS and len(_notes) > 1:
             oldest = _notes.pop(next(iter(_notes)))
             _cells -= len(oldest[0])
+
+
+def note_splice(before: Path, start: int, end: int, inserted: Path, after: Path) -> None:
+    """``after`` is ``before[:start] + inserted + before[end:]``: note its arrays, made from
+    ``before``'s, if those are noted (a plan the paper's manoeuvre changes is mostly a kernel's)."""
+    found = _noted(before) if _depth else None
+    if found is None or _noted(after) is not None:  # (a whole plan replaced: `after` is the kernel's)
+        return
+    import numpy as np
+
+    (xs, ys), (ixs, iys) = found, xy_arrays(inserted)
+    note(after, np.concatenate((xs[:start], ixs, xs[end:])), np.concatenate((ys[:start], iys, ys[end:])))
 
 
 def _noted(path: Path) -> tuple[Any, Any] | None:

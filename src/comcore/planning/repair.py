@@ -38,6 +38,7 @@ from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, holds
 from comcore.model.vessel import Vessel
+from comcore.planning import path_arrays
 from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.occupancy import FleetIndex
@@ -194,9 +195,16 @@ def _record(nodes, encounters, problem, encounter, splices) -> None:  # type: ig
 def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
     for s in splices:
         old = index.tracks[s.vessel]
-        paths[s.vessel] = s.apply(paths[s.vessel])
+        paths[s.vessel] = _spliced(paths[s.vessel], s)
         index.set(s.vessel, paths[s.vessel])
         watch.update(s.vessel, old)
+
+
+def _spliced(path: Path, s: Splice) -> Path:
+    """``s.apply(path)``, its cell arrays noted from ``path``'s (:mod:`.path_arrays`) if those are."""
+    out = s.apply(path)
+    path_arrays.note_splice(path, s.start, s.start + len(s.removed), s.inserted, out)
+    return out
 
 
 def _give_up(scenario, paths, nodes, encounters, problem: Problem, reason: str) -> Outcome:  # type: ignore[no-untyped-def]
@@ -230,7 +238,7 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, inde
         return None
     trial: dict[str, Path] = {}
     for s in outcome.splices:
-        trial[s.vessel] = s.apply(trial.get(s.vessel, paths[s.vessel]))
+        trial[s.vessel] = _spliced(trial.get(s.vessel, paths[s.vessel]), s)
     changed = {v: Track(p, index.headings.get(v), scenario.at_goal) for v, p in trial.items()}
     # Judged before it is entered: most manoeuvres of a crowd are refused, and entering one and
     # taking it out again costs two updates of the index and of the watch.
