@@ -346,6 +346,23 @@ def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):
         assert got[0] == got[1]
 
 
+def test_a_long_phase_one_search_grows_its_heap_and_finds_the_same_path_compiled():
+    """Around a wall with one gap, far from the straight line: tens of thousands of states, so that
+    the kernel's heap and state list (room for 1 024 at first) grow between runs of its loop."""
+    side = 90
+    wall = frozenset((45, y) for y in range(side - 1)) | frozenset((x, 60) for x in range(10, 45))
+    grid = Grid(side, side, obstacles=wall)
+    for k, (start, goal, heading) in enumerate(
+        [((0, 0), (89, 0), Heading.S), ((44, 59), (46, 0), Heading.N), ((0, 89), (89, 1), None)]
+    ):
+        vessel = Vessel(f"v{k}", start, goal, heading)
+        with compiled(False):
+            python = HeadingAStar().find_path(grid, vessel)
+        with compiled(True):
+            fast = HeadingAStar().find_path(grid, vessel)
+        assert fast == python and len(python) > side
+
+
 def _fingerprint(result):
     return (
         result.status,

@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.array_heap import grown, sift_down, sift_up
+from comcore.planning.borrowed import borrowed
 
 __all__ = ["Tables", "find_path"]
 
@@ -40,10 +41,19 @@ class Tables:
         self.marks = itertools.count(1)
 
 
+# find_path's counters, kept in a small array across the runs of its loop (_run).
+_SIZE, _COUNTER, _FOUND = 0, 1, 2
+_NEED_ROOM, _NONE = -1, -2  # (_FOUND: the goal's state, or one of these)
+
+
 @njit(cache=True)
 def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, gx, gy):  # type: ignore[no-untyped-def]
     """The cells of the path as rows ``(x, y)`` (``(0, 2)``: no path). ``mark`` is this search's stamp:
-    a state's cost and parent count only where ``stamp`` holds it."""
+    a state's cost and parent count only where ``stamp`` holds it.
+
+    The loop is :func:`_run`, which reassigns no array (numba counts the references of an array
+    variable reassigned in a loop at every turn of it, and of every array a helper receives at
+    every call): it stops when the heap or the states are full, and they are grown here."""
     start = (sx + sy * width) * 5 + (_FREE if heading < 0 else heading)
     stamp[start] = mark
     g_of[start] = 0
@@ -52,8 +62,44 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
     hf, hg, hc = np.empty(1024, np.int64), np.empty(1024, np.int64), np.empty(1024, np.int64)
     state_of = np.empty(1024, np.int64)
     hf[0], hg[0], hc[0], state_of[0] = abs(gx - sx) + abs(gy - sy), 0, 0, start
-    size, counter = 1, 0
+    counters = np.zeros(3, np.int64)
+    counters[_SIZE] = 1
+    while True:
+        _run(land, g_of, parent, stamp, mark, width, height, gx, gy, hf, hg, hc, state_of, counters)
+        state = counters[_FOUND]
+        if state == _NONE:
+            return np.empty((0, 2), np.int64)
+        if state >= 0:
+            break
+        if counters[_COUNTER] + 4 >= state_of.shape[0]:
+            state_of = grown(state_of)
+        if counters[_SIZE] + 4 > hf.shape[0]:
+            hf, hg, hc = grown(hf), grown(hg), grown(hc)
+    n, k = 1, state
+    while parent[k] >= 0:
+        n += 1
+        k = parent[k]
+    out = np.empty((n, 2), np.int64)
+    k = state
+    for i in range(n - 1, -1, -1):
+        out[i, 0], out[i, 1] = (k // 5) % width, (k // 5) // width
+        k = parent[k]
+    return out
+
+
+@njit(cache=True)
+def _run(land, g_of, parent, stamp, mark, width, height, gx, gy, hf, hg, hc, state_of, counters):  # type: ignore[no-untyped-def]
+    """The loop of :func:`find_path` on borrowed views (:mod:`.borrowed`: its caller holds the
+    arrays), from ``counters`` and back into them: ``_FOUND`` the goal's state, ``_NONE`` (the heap
+    is empty) or ``_NEED_ROOM`` (no room for one more expansion's four entries: checked before it)."""
+    land, g_of, parent, stamp = borrowed(land), borrowed(g_of), borrowed(parent), borrowed(stamp)
+    hf, hg, hc, state_of = borrowed(hf), borrowed(hg), borrowed(hc), borrowed(state_of)
+    size, counter = counters[_SIZE], counters[_COUNTER]
+    found = _NONE
     while size > 0:
+        if counter + 4 >= state_of.shape[0] or size + 4 > hf.shape[0]:
+            found = _NEED_ROOM
+            break
         neg_g, state = hg[0], state_of[hc[0]]
         size -= 1
         if size > 0:
@@ -63,16 +109,8 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
         idx = state // 5
         x, y = idx % width, idx // width
         if x == gx and y == gy:
-            n, k = 1, state
-            while parent[k] >= 0:
-                n += 1
-                k = parent[k]
-            out = np.empty((n, 2), np.int64)
-            k = state
-            for i in range(n - 1, -1, -1):
-                out[i, 0], out[i, 1] = (k // 5) % width, (k // 5) // width
-                k = parent[k]
-            return out
+            found = state
+            break
         g = -neg_g + 1
         h = state % 5
         for o in range(4 if h == _FREE else 3):
@@ -90,11 +128,7 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
             g_of[nstate] = g
             parent[nstate] = state
             counter += 1
-            if counter == state_of.shape[0]:
-                state_of = grown(state_of)
             state_of[counter] = nstate
-            if size == hf.shape[0]:
-                hf, hg, hc = grown(hf), grown(hg), grown(hc)
             sift_up(hf, hg, hc, size, g + abs(gx - nx) + abs(gy - ny), -g, counter)
             size += 1
-    return np.empty((0, 2), np.int64)
+    counters[_SIZE], counters[_COUNTER], counters[_FOUND] = size, counter, found
