@@ -82,3 +82,16 @@ def test_a_spliced_plan_is_noted_from_the_plan_it_changes(before, start, length,
         assert (got is not None) == noted
         xs, ys = xy_arrays(after)
     assert (xs.tolist(), ys.tolist()) == ([x for x, _ in after], [y for _, y in after])
+
+
+def test_a_replaced_plan_is_forgotten_and_only_that_one():
+    path, other = ((0, 0), (1, 0)), ((5, 5), (5, 6), (5, 7))
+    twin = tuple(list(path))
+    with kept():
+        note(path, *_noted_arrays(path))
+        note(other, *_noted_arrays(other))
+        path_arrays.forget(twin)  # (an equal plan, another object: not it)
+        assert path_arrays._noted(path) is not None
+        path_arrays.forget(path)
+        assert path_arrays._noted(path) is None and path_arrays._noted(other) is not None
+        assert path_arrays._cells == len(other)

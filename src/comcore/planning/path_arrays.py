@@ -26,7 +26,7 @@ from typing import Any
 
 from comcore.model.conflict import Path
 
-__all__ = ["kept", "note", "note_splice", "xy_arrays", "flat_arrays", "MOST_CELLS"]
+__all__ = ["kept", "note", "note_splice", "forget", "xy_arrays", "flat_arrays", "MOST_CELLS"]
 
 #: The notes hold at most this many cells in all (a path counts its length): beyond, the oldest go.
 MOST_CELLS = 1 << 21
@@ -82,6 +82,18 @@ def note_splice(before: Path, start: int, end: int, inserted: Path, after: Path)
 
     (xs, ys), (ixs, iys) = found, xy_arrays(inserted)
     note(after, np.concatenate((xs[:start], ixs, xs[end:])), np.concatenate((ys[:start], iys, ys[end:])))
+
+
+def forget(path: Path) -> None:
+    """Drop ``path``'s note, if it has one: a plan replaced in the fleet is not read again."""
+    global _cells
+    if not _depth or id(path) not in _notes:
+        return
+    with _lock:
+        entry = _notes.get(id(path))
+        if entry is not None and entry[0] is path:
+            del _notes[id(path)]
+            _cells -= len(path)
 
 
 def _noted(path: Path) -> tuple[Any, Any] | None:
