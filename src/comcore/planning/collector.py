@@ -12,30 +12,24 @@ outermost plan returns or raises, in whatever thread.
 from __future__ import annotations
 
 import gc
-import threading
-from collections.abc import Iterator
-from contextlib import contextmanager
+
+from comcore.planning.shared_block import SharedBlock
 
 __all__ = ["collector_paused"]
 
-_lock = threading.Lock()
-_depth = 0
 _was_enabled = False
 
 
-@contextmanager
-def collector_paused() -> Iterator[None]:
-    """Pause the cycle collector for the block; nested and concurrent blocks share one pause."""
-    global _depth, _was_enabled
-    with _lock:
-        if _depth == 0:
-            _was_enabled = gc.isenabled()
-            gc.disable()
-        _depth += 1
-    try:
-        yield
-    finally:
-        with _lock:
-            _depth -= 1
-            if _depth == 0 and _was_enabled:
-                gc.enable()
+def _pause() -> None:
+    global _was_enabled
+    _was_enabled = gc.isenabled()
+    gc.disable()
+
+
+def _resume() -> None:
+    if _was_enabled:
+        gc.enable()
+
+
+#: Pause the cycle collector for the block; nested and concurrent blocks share one pause.
+collector_paused = SharedBlock(_pause, _resume)

@@ -18,49 +18,41 @@ before, to the same arrays.
 
 from __future__ import annotations
 
-import threading
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from itertools import chain
 from typing import Any
 
 from comcore.model.conflict import Path
+from comcore.planning.shared_block import SharedBlock
 
 __all__ = ["kept", "note", "note_splice", "forget", "xy_arrays", "flat_arrays", "MOST_CELLS"]
 
 #: The notes hold at most this many cells in all (a path counts its length): beyond, the oldest go.
 MOST_CELLS = 1 << 21
 
-_lock = threading.Lock()
-_depth = 0
 _notes: dict[int, tuple[Path, Any, Any]] = {}  # id(path) -> (path, xs, ys), oldest first
 _cells = 0
 
 
-@contextmanager
-def kept() -> Iterator[None]:
-    """Keep the notes of the paths made in the block (nested and concurrent blocks share them)."""
-    global _depth, _cells
-    with _lock:
-        _depth += 1
-    try:
-        yield
-    finally:
-        with _lock:
-            _depth -= 1
-            if _depth == 0:
-                _notes.clear()
-                _cells = 0
+def _emptied() -> None:
+    global _cells
+    _notes.clear()
+    _cells = 0
+
+
+#: Keep the notes of the paths made in the block (nested and concurrent blocks share them).
+kept = SharedBlock(lambda: None, _emptied)
+_lock = kept.lock  # (the notes are changed under the block's own lock)
 
 
 def note(path: Path, xs: Any, ys: Any) -> None:
     """``xs, ys`` (contiguous int64 arrays, not to be written to) are ``path``'s cells: note them
     if a solve is under way (:func:`kept`)."""
     global _cells
-    if not _depth:
+    if not kept.depth:
         return
     with _lock:
-        if not _depth:
+        if not kept.depth:
             return
         old = _notes.pop(id(path), None)
         if old is not None:
@@ -75,7 +67,7 @@ def note(path: Path, xs: Any, ys: Any) -> None:
 def note_splice(before: Path, start: int, end: int, inserted: Path, after: Path) -> None:
     """``after`` is ``before[:start] + inserted + before[end:]``: note its arrays, made from
     ``before``'s, if those are noted (a plan the paper's manoeuvre changes is mostly a kernel's)."""
-    found = _noted(before) if _depth else None
+    found = _noted(before) if kept.depth else None
     if found is None or _noted(after) is not None:  # (a whole plan replaced: `after` is the kernel's)
         return
     import numpy as np
@@ -87,7 +79,7 @@ def note_splice(before: Path, start: int, end: int, inserted: Path, after: Path)
 def forget(path: Path) -> None:
     """Drop ``path``'s note, if it has one: a plan replaced in the fleet is not read again."""
     global _cells
-    if not _depth or id(path) not in _notes:
+    if not kept.depth or id(path) not in _notes:
         return
     with _lock:
         entry = _notes.get(id(path))
