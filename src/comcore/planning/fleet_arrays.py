@@ -133,14 +133,9 @@ class FleetArrays:
                 self._enter(vid)
 
     def _enter(self, vid: str) -> None:
-        track, r = self.index.tracks[vid], self.rank[vid]
-        xs, ys, courses = track.arrays()
-        end = len(xs) - 1
-        self.xs[r, : end + 1] = xs
-        self.ys[r, : end + 1] = ys
-        self.courses[r, : end + 1] = courses
-        self.ends[r] = end
-        _link_steps(self.kernel_args(), self.kernel_sizes(), r, 0, self._last_step(r, self.horizon), True)
+        xs, ys, courses = self.index.tracks[vid].arrays()
+        offsets, ranks = np.array([0, len(xs)], np.int64), np.array([self.rank[vid]], np.int64)
+        _enter_all(self.kernel_args(), self.kernel_sizes(), xs, ys, courses, offsets, ranks, self.stay)
 
     def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
         xs, ys, _ = track.arrays()
@@ -185,7 +180,8 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
 @njit(cache=True)
 def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ignore[no-untyped-def]
     """Enter plan ``k`` (cells ``offsets[k]:offsets[k + 1]`` of ``xs, ys, courses``) as vessel
-    ``ranks[k]``, in order: what :meth:`FleetArrays._enter` does for each."""
+    ``ranks[k]``, in order: its cells, courses and last step, then its entries up to the horizon
+    (under ``leave``, up to its last step)."""
     fxs, fys, fcourses, ends, _, _ = fleet
     horizon = sizes[3]
     for k in range(ranks.shape[0]):

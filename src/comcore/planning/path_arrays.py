@@ -5,7 +5,7 @@ hands it on as a tuple of cells, the planner's currency; the fleet arrays, the w
 look and the validator then need those cells as arrays again, and laying a tuple of tuples
 out in numpy costs ~30 ns a cell of Python iteration: 7 % of a solve of 1000 vessels on
 256 × 256 and 10–15 % of ten vessels on 64 × 64 or 128 × 128 (measured, docs/bench.md). So
-while a solve runs (:func:`kept`), a kernel notes each path it makes with its arrays
+while a solve runs (``with kept():``), a kernel notes each path it makes with its arrays
 (:func:`note`), and :func:`xy_arrays` answers from the note when asked about that very
 object.
 
@@ -97,11 +97,14 @@ def xy_arrays(path: Path) -> tuple[Any, Any]:
     """``(xs, ys)`` of a path as contiguous numpy int64 arrays: the noted ones, else laid out now
     (numpy imported here, not with comcore)."""
     found = _noted(path)
-    if found is not None:
-        return found
+    return found if found is not None else _laid_out((path,))
+
+
+def _laid_out(paths: Sequence[Path]) -> tuple[Any, Any]:
+    """``(xs, ys)`` of ``paths`` end to end, from the tuples (one pass of Python iteration)."""
     import numpy as np
 
-    cells = np.fromiter(chain.from_iterable(path), np.int64, 2 * len(path))
+    cells = np.fromiter(chain.from_iterable(chain.from_iterable(paths)), np.int64, 2 * sum(map(len, paths)))
     return cells[0::2].copy(), cells[1::2].copy()
 
 
@@ -113,8 +116,7 @@ def flat_arrays(paths: Sequence[Path]) -> tuple[Any, Any]:
     found = [_noted(p) for p in paths]
     missing = sum(f is None for f in found)
     if missing * 2 > len(paths):
-        cells = np.fromiter(chain.from_iterable(chain.from_iterable(paths)), np.int64, 2 * sum(map(len, paths)))
-        return cells[0::2].copy(), cells[1::2].copy()
+        return _laid_out(paths)
     pairs = [f if f is not None else xy_arrays(p) for f, p in zip(found, paths, strict=True)]
     if not pairs:
         return np.empty(0, np.int64), np.empty(0, np.int64)
