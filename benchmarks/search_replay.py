@@ -1,6 +1,6 @@
 """The compiled space-time search alone: every search of one solve, recorded and replayed.
 
-    python benchmarks/search_replay.py [--instance random-32-n100-stay] [--runs 7]
+    python benchmarks/search_replay.py [--instance random-32-n100-stay] [--runs 7] [--variant FILE ...]
 
 Solves a bench instance (``comcore.bench.run.instances``) once with the compiled loops,
 recording a copy of the arguments of each call of ``search_kernel.search`` (the fleet arrays
@@ -9,13 +9,25 @@ again ``--runs`` times and prints the best time, the expansions and the time per
 the kernel without the Python around it, to compare variants of it (session 7: 49 → 34 ms
 for the 108 searches of 100 vessels on 32×32, once the loop stopped counting references).
 The replayed answers are checked against the recorded ones: a difference is an error.
+
+``--variant FILE`` (repeatable): a modified copy of ``src/comcore/planning/search_kernel.py``
+saved anywhere under a name of its own (``FILE``'s folder is put on ``sys.path`` and the file
+imported by its name: numba's cache needs an importable module). The package's kernel and
+each variant are then run in turn, round after round in this one process, each keeping its
+best round: on this shared machine that compares two kernels to 1–2 % (a copy of the
+package's kernel measured 1.5 % from it), where fresh processes a minute apart differ by
+20–50 %. A variant whose answers differ from the recorded ones is reported with its
+expansions (a change of search, not an optimisation) instead of stopping the run.
 """
 
 from __future__ import annotations
 
 import argparse
 import copy
+import importlib
+import sys
 import time
+from pathlib import Path
 
 from comcore.bench.run import instances
 from comcore.planning import compiled
@@ -26,6 +38,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--instance", default="random-32-n100-stay")
     ap.add_argument("--runs", type=int, default=7)
+    ap.add_argument("--variant", action="append", default=[], metavar="FILE")
     args = ap.parse_args()
     compiled.prefer()
     from comcore.planning import search_kernel
@@ -47,18 +60,36 @@ def main() -> None:
         solve(scenario)
     finally:
         search_kernel.search = search
-    best = float("inf")
+    kernels = {"package": search}
+    for file in args.variant:
+        path = Path(file).resolve()
+        sys.path.insert(0, str(path.parent))
+        kernels[path.name] = importlib.import_module(path.stem).search
+    best = dict.fromkeys(kernels, float("inf"))
+    expansions = dict.fromkeys(kernels, 0)
+    same = dict.fromkeys(kernels, True)
+    for kernel in kernels.values():  # (each compiled before any round is timed)
+        kernel(*calls[0])
     for _ in range(args.runs):
-        t = time.perf_counter()
-        replayed = [search(*call) for call in calls]
-        best = min(best, time.perf_counter() - t)
-        if [_comparable(found) for found in replayed] != answers:
-            raise SystemExit("a replayed search answered differently from the recorded one")
-    expansions = sum(int(found[5]) for found in replayed)
-    print(
-        f"{args.instance}: {len(calls)} searches, {expansions} expansions, best of {args.runs} "
-        f"{best * 1e3:.1f} ms, {best / max(1, expansions) * 1e9:.0f} ns an expansion"
-    )
+        for name, kernel in kernels.items():
+            t = time.perf_counter()
+            replayed = [kernel(*call) for call in calls]
+            best[name] = min(best[name], time.perf_counter() - t)
+            expansions[name] = sum(int(found[5]) for found in replayed)
+            if [_comparable(found) for found in replayed] != answers:
+                if name == "package":
+                    raise SystemExit("a replayed search answered differently from the recorded one")
+                same[name] = False
+    for name in kernels:
+        n = expansions[name]
+        line = (
+            f"{args.instance}: {name}: {len(calls)} searches, {n} expansions, best of {args.runs} "
+            f"{best[name] * 1e3:.1f} ms, {best[name] / max(1, n) * 1e9:.0f} ns an expansion"
+        )
+        if name != "package":
+            line += f", {best[name] / best['package']:.3f} × the package's"
+            line += "" if same[name] else ", ANSWERS DIFFER (a change of search)"
+        print(line)
 
 
 def _comparable(found):  # type: ignore[no-untyped-def]
