@@ -79,28 +79,33 @@ ops = st.lists(
 
 @pytest.mark.parametrize("min_shift", [2, 3])
 @settings(max_examples=60, deadline=None)
-@given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11))
-def test_the_arrays_answer_as_the_index_does_after_any_changes(min_shift, operations, at_goal, read_after):
-    """Kept in step change by change (read part way, so the later changes are synced, not built);
-    plans reaching past the first ones' cells, off the grid's quarter too, grow the arrays."""
+@given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11), st.booleans())
+def test_the_arrays_answer_as_the_index_does_after_any_changes(min_shift, operations, at_goal, read_after, each):
+    """Kept in step change by change (read part way, so the later changes are synced, not built;
+    or read after every change, so that most syncs re-enter one plan); plans reaching past the
+    first ones' cells, off the grid's quarter too, grow the arrays."""
     index = FleetIndex(at_goal, dict.fromkeys("abcd"))
     fleet_arrays.MIN_SHIFT, before = min_shift, fleet_arrays.MIN_SHIFT  # (zones of 8 cells too)
     try:
-        _compare_arrays(index, operations, read_after)
+        _compare_arrays(index, operations, read_after, each)
     finally:
         fleet_arrays.MIN_SHIFT = before
 
 
-def _compare_arrays(index, operations, read_after):
+def _compare_arrays(index, operations, read_after, each=False):
     for k, (vid, path) in enumerate(operations):
         if path is None:
             if vid in index:
                 index.remove(vid)
         else:
             index.set(vid, path)
-        if k == read_after:
+        if k == read_after or (each and k >= read_after):
             arrays_of(index)
     fleet = arrays_of(index)
+    for tr in index.tracks.values():  # the zones cover every cell of every plan
+        assert all(
+            fleet.x0 <= x < fleet.x0 + fleet.width and fleet.y0 <= y < fleet.y0 + fleet.height for x, y in tr.path
+        )
     args, sizes, stay = fleet.kernel_args(), fleet.kernel_sizes(), index.stay
     near = search_kernel.np.empty(8, search_kernel.np.int32)
     for t, x, y, me in itertools.product(range(index.horizon + 2), range(-3, 10), range(-3, 10), (-1, 0, 2)):
@@ -117,6 +122,21 @@ def _compare_arrays(index, operations, read_after):
                 continue
             moving = index.moving((nx, ny), (x, y), t, exclude)
             assert search_kernel._swapping(args, sizes, stay, me, x, y, nx, ny, t) == moving
+
+
+@pytest.mark.parametrize("at_goal", [AtGoal.LEAVE, AtGoal.STAY])
+def test_a_replaced_plan_one_cell_past_the_zones_grows_them(at_goal):
+    """The usual sync (one plan replaced, the horizon as it was) re-enters the plan in place only
+    if every cell of it is in the zones' box; one cell past its edge grows the box."""
+    index = FleetIndex(at_goal, dict.fromkeys("ab"), {"a": ((0, 0), (1, 0)), "b": ((0, 1), (0, 2))})
+    fleet = arrays_of(index)
+    assert (fleet.x0, fleet.y0, fleet.width, fleet.height) == (0, 0, 2, 3)
+    horizon = index.horizon
+    index.set("a", ((1, 0), (2, 0)))  # (x = 2: the first column past the box)
+    assert index.horizon == horizon
+    fleet = arrays_of(index)
+    assert fleet.x0 <= 2 < fleet.x0 + fleet.width
+    _compare_arrays(index, [], -1)
 
 
 fleets = st.dictionaries(st.sampled_from("abcde"), walks(8), min_size=2, max_size=5)

@@ -109,12 +109,23 @@ class FleetArrays:
         if any(v not in self.rank for v in dirty):  # a vessel the index did not know when made
             self.__init__(index, (self.width, self.height))  # type: ignore[misc]
             return
+        if index.horizon == self.horizon and all(v in index.tracks for v in dirty):
+            # The usual change (plans replaced, the horizon as it was): each vessel out and in again
+            # in one compiled call, instead of three calls and the arrays between them.
+            box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
+            for vid in dirty:
+                xs, ys, courses = index.tracks[vid].arrays()
+                if not _reenter(
+                    self.kernel_args(), self.kernel_sizes(), self.rank[vid], xs, ys, courses, self.stay, *box
+                ):
+                    self._grow()
+                    return
+            index.dirty.clear()
+            return
         for vid in dirty:
             tr = index.tracks.get(vid)
             if tr is not None and not self._fits(tr):
-                self.x0, self.y0 = self.x0 - self.width // 2, self.y0 - self.height // 2  # grown by half a
-                self.width, self.height = 2 * self.width, 2 * self.height  # side each way: rebuilt rarely
-                self._build()
+                self._grow()
                 return
         index.dirty.clear()
         for vid in dirty:
@@ -131,6 +142,12 @@ class FleetArrays:
         for vid in dirty:
             if vid in index.tracks:
                 self._enter(vid)
+
+    def _grow(self) -> None:
+        """Zones for a plan beyond the box: grown by half a side each way (rebuilt rarely)."""
+        self.x0, self.y0 = self.x0 - self.width // 2, self.y0 - self.height // 2
+        self.width, self.height = 2 * self.width, 2 * self.height
+        self._build()
 
     def _enter(self, vid: str) -> None:
         xs, ys, courses = self.index.tracks[vid].arrays()
@@ -191,6 +208,23 @@ def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ig
             fxs[r, i], fys[r, i], fcourses[r, i] = xs[lo + i], ys[lo + i], courses[lo + i]
         ends[r] = end
         _link_steps(fleet, sizes, r, 0, horizon if stay else min(end, horizon), True)
+
+
+@njit(cache=True)
+def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
+    """Vessel ``r``'s entries taken out and the plan ``xs, ys, courses`` entered as hers (as
+    :meth:`FleetArrays.sync` does, the horizon unchanged) — if its cells lie in the box ``x0 <= x < x1``,
+    ``y0 <= y < y1``; else nothing is changed and the answer is ``False``."""
+    for i in range(xs.shape[0]):
+        if xs[i] < x0 or xs[i] >= x1 or ys[i] < y0 or ys[i] >= y1:
+            return False
+    ends, horizon = fleet[3], sizes[3]
+    if ends[r] >= 0:
+        _link_steps(fleet, sizes, r, 0, horizon if stay else min(ends[r], horizon), False)
+        ends[r] = -1
+    offsets, ranks = np.array([0, xs.shape[0]], np.int64), np.array([r], np.int64)
+    _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay)
+    return True
 
 
 @njit(cache=True)
