@@ -102,6 +102,8 @@ class FleetArrays:
         """Bring the arrays in step with the index: re-enter the vessels it changed."""
         index = self.index
         index.ensure_built()
+        if not index.dirty and index.horizon == self.horizon:
+            return  # (nothing changed since the last sync: most calls)
         if index.horizon + 1 > self.cap:
             self._build()
             return
