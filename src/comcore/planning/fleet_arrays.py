@@ -111,58 +111,29 @@ class FleetArrays:
         if any(v not in self.rank for v in dirty):  # a vessel the index did not know when made
             self.__init__(index, (self.width, self.height))  # type: ignore[misc]
             return
-        if index.horizon == self.horizon and all(v in index.tracks for v in dirty):
-            # The usual change (plans replaced, the horizon as it was): each vessel out and in again
-            # in one compiled call, instead of three calls and the arrays between them.
-            box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
-            for vid in dirty:
-                xs, ys, courses = index.tracks[vid].arrays()
-                if not _reenter(
-                    self.kernel_args(), self.kernel_sizes(), self.rank[vid], xs, ys, courses, self.stay, *box
-                ):
-                    self._grow()
-                    return
-            index.dirty.clear()
-            return
-        for vid in dirty:
-            tr = index.tracks.get(vid)
-            if tr is not None and not self._fits(tr):
-                self._grow()
-                return
-        index.dirty.clear()
-        for vid in dirty:
-            r = self.rank[vid]
-            if self.ends[r] >= 0:
-                _link_steps(self.kernel_args(), self.kernel_sizes(), r, 0, self._last_step(r, self.horizon), False)
-                self.ends[r] = -1
         if index.horizon > self.horizon:
             old, self.horizon = self.horizon, index.horizon
-            if self.stay:  # the moored vessels' entries for the new steps
+            if self.stay:  # the moored vessels' entries for the new steps (a changed one's are taken out below)
                 for r in range(len(self.ids)):
                     if self.ends[r] >= 0:
                         _link_steps(self.kernel_args(), self.kernel_sizes(), r, old + 1, self.horizon, True)
+        # Each changed vessel out and in again, in one compiled call.
+        args, sizes = self.kernel_args(), self.kernel_sizes()
+        box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
         for vid in dirty:
-            if vid in index.tracks:
-                self._enter(vid)
+            tr = index.tracks.get(vid)
+            if tr is None:
+                _take_out(args, sizes, self.rank[vid], self.stay)
+            elif not _reenter(args, sizes, self.rank[vid], *tr.arrays(), self.stay, *box):
+                self._grow()  # (rebuilt from the index: what was re-entered before it does not matter)
+                return
+        index.dirty.clear()
 
     def _grow(self) -> None:
         """Zones for a plan beyond the box: grown by half a side each way (rebuilt rarely)."""
         self.x0, self.y0 = self.x0 - self.width // 2, self.y0 - self.height // 2
         self.width, self.height = 2 * self.width, 2 * self.height
         self._build()
-
-    def _enter(self, vid: str) -> None:
-        xs, ys, courses = self.index.tracks[vid].arrays()
-        offsets, ranks = np.array([0, len(xs)], np.int64), np.array([self.rank[vid]], np.int64)
-        _enter_all(self.kernel_args(), self.kernel_sizes(), xs, ys, courses, offsets, ranks, self.stay)
-
-    def _fits(self, track) -> bool:  # type: ignore[no-untyped-def]
-        xs, ys, _ = track.arrays()
-        box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
-        return _box(xs, ys, *box) == box
-
-    def _last_step(self, r: int, horizon: int) -> int:
-        return horizon if self.stay else min(int(self.ends[r]), horizon)
 
     def kernel_args(self) -> tuple:  # type: ignore[type-arg]
         """What the compiled search reads, in its order."""
@@ -213,17 +184,22 @@ def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ig
 
 
 @njit(cache=True)
-def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
-    """Vessel ``r``'s entries taken out and the plan ``xs, ys, courses`` entered as hers (as
-    :meth:`FleetArrays.sync` does, the horizon unchanged) — if its cells lie in the box ``x0 <= x < x1``,
-    ``y0 <= y < y1``; else nothing is changed and the answer is ``False``."""
-    for i in range(xs.shape[0]):
-        if xs[i] < x0 or xs[i] >= x1 or ys[i] < y0 or ys[i] >= y1:
-            return False
+def _take_out(fleet, sizes, r, stay):  # type: ignore[no-untyped-def]
+    """Vessel ``r``'s entries taken out, if she has any."""
     ends, horizon = fleet[3], sizes[3]
     if ends[r] >= 0:
         _link_steps(fleet, sizes, r, 0, horizon if stay else min(ends[r], horizon), False)
         ends[r] = -1
+
+
+@njit(cache=True)
+def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
+    """Vessel ``r``'s entries taken out and the plan ``xs, ys, courses`` entered as hers — if its cells
+    lie in the box ``x0 <= x < x1``, ``y0 <= y < y1``; else nothing is changed and the answer is ``False``."""
+    for i in range(xs.shape[0]):
+        if xs[i] < x0 or xs[i] >= x1 or ys[i] < y0 or ys[i] >= y1:
+            return False
+    _take_out(fleet, sizes, r, stay)
     offsets, ranks = np.array([0, xs.shape[0]], np.int64), np.array([r], np.int64)
     _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay)
     return True
