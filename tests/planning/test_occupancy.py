@@ -54,3 +54,38 @@ def test_incremental_index_equals_a_fresh_one(operations, at_goal, query_early):
     fresh = FleetIndex(at_goal, {}, current)
     horizon = max((len(p) for p in current.values()), default=1)
     assert tables(index, horizon) == tables(fresh, horizon)
+
+
+def plain_last_visit(current, cell, exclude):
+    """The definition: the last step a vessel other than ``exclude`` is in ``cell``, infinite if she
+    moors there (her plan's last cell), -1 if none is ever there."""
+    steps = [
+        float("inf") if path[-1] == cell else max(t for t, c in enumerate(path) if c == cell)
+        for vid, path in current.items()
+        if vid != exclude and cell in path
+    ]
+    return max(steps, default=-1)
+
+
+cells = st.tuples(st.integers(0, 6), st.integers(0, 6))
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), paths), cells), max_size=12))
+def test_last_visit_is_the_last_step_there_whatever_was_asked_before(operations):
+    # Only the cells asked about (and every plan's last cell) have their visits kept: a cell first
+    # asked about part way must be read off the plans then, and kept up to date after.
+    index = FleetIndex(AtGoal.STAY, {})
+    current = {}
+    for vid, path, cell in operations:
+        if path is None:
+            if vid in current:
+                index.remove(vid)
+                del current[vid]
+        else:
+            index.set(vid, path)
+            current[vid] = path
+        for exclude in (None, vid):
+            assert index.last_visit(cell, exclude) == plain_last_visit(current, cell, exclude)
+    for cell in [(x, y) for x in range(7) for y in range(7)]:
+        assert index.last_visit(cell, "a") == plain_last_visit(current, cell, "a")

@@ -47,6 +47,9 @@ class FleetIndex:
         self.horizon = 0  # steps 0..horizon are stored; later steps look like the horizon
         self.occ: list[dict[Cell, list[str]]] = [{}]
         self.zones: list[dict[Cell, list[tuple[str, Cell]]]] = [{}]  # per step: zone -> (vessel, cell)
+        # Under stay, per cell asked about (every plan's last cell, and any other a query names): the
+        # last step each vessel is there (infinite on her goal). Kept only for those cells, so that
+        # entering a plan costs one set intersection, not a dictionary update per step.
         self.visits: dict[Cell, dict[str, float]] = {}
         self.version = 0  # counts the changes, so that answers remembered elsewhere can be dropped
         self.dirty: set[str] = set()  # the vessels changed since a mirror (fleet_arrays) last read them
@@ -121,14 +124,25 @@ class FleetIndex:
 
     def _enter_visits(self, vid: str, path: Path) -> None:
         visits = self.visits
-        for t, c in enumerate(path):
-            d = visits.setdefault(c, {})
-            d[vid] = max(d.get(vid, -1), t)
-        visits.setdefault(path[-1], {})[vid] = _INF
+        if path[-1] not in visits:
+            self._keep_visits(path[-1])
+        last = len(path) - 1
+        for c in visits.keys() & path:
+            visits[c][vid] = last - path[::-1].index(c)
+        visits[path[-1]][vid] = _INF
 
     def _leave_visits(self, vid: str, path: Path) -> None:
-        for c in set(path):
-            self.visits[c].pop(vid, None)
+        visits = self.visits
+        for c in visits.keys() & path:
+            visits[c].pop(vid, None)
+
+    def _keep_visits(self, cell: Cell) -> None:
+        """Start keeping ``cell``'s visits: read them off the plans entered so far."""
+        d = self.visits[cell] = {}
+        for vid in self._tabled:
+            path = self.tracks[vid].path
+            if cell in path:
+                d[vid] = _INF if path[-1] == cell else len(path) - 1 - path[::-1].index(cell)
 
     def remove(self, vid: str) -> None:
         self.version += 1
@@ -146,6 +160,8 @@ class FleetIndex:
         """Enter the plans now (the horizon, the visits, and the tables if kept), if no query has yet."""
         if not self._built:
             self._built = True
+            if self.stay:  # every goal's visits kept from the start (entering a plan then reads no other)
+                self.visits = {track.path[-1]: {} for track in self.tracks.values()}
             for vid in sorted(self.tracks):
                 self._add(vid, self.tracks[vid])
             self._ready = self.keep_tables
@@ -245,7 +261,9 @@ class FleetIndex:
         if not self.stay:
             raise ValueError("last_visit is kept only under at_goal: stay")
         self.ensure_built()
-        return max((t for v, t in self.visits.get(cell, {}).items() if v != exclude), default=-1)
+        if cell not in self.visits:
+            self._keep_visits(cell)
+        return max((t for v, t in self.visits[cell].items() if v != exclude), default=-1)
 
 
 def _drop(table: dict, key: object, item: object) -> None:  # type: ignore[type-arg]
