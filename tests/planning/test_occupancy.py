@@ -12,6 +12,17 @@ paths = walks(7)
 ops = st.lists(st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), paths)), min_size=1, max_size=12)
 
 
+def change(index: FleetIndex, current: dict, vid: str, path) -> None:
+    """Set ``vid``'s plan to ``path`` in the index and in ``current`` (``None``: remove her, if there)."""
+    if path is None:
+        if vid in current:
+            index.remove(vid)
+            del current[vid]
+    else:
+        index.set(vid, path)
+        current[vid] = path
+
+
 def tables(index: FleetIndex, horizon: int):
     out = []
     for t in range(horizon + 2):
@@ -44,13 +55,7 @@ def test_incremental_index_equals_a_fresh_one(operations, at_goal, query_early):
     for k, (vid, path) in enumerate(operations):
         if k == 1 and query_early:
             index.occupied((0, 0), 0, None)  # build the tables part way, then keep them up to date
-        if path is None:
-            if vid in current:
-                index.remove(vid)
-                del current[vid]
-        else:
-            index.set(vid, path)
-            current[vid] = path
+        change(index, current, vid, path)
     fresh = FleetIndex(at_goal, {}, current)
     horizon = max((len(p) for p in current.values()), default=1)
     assert tables(index, horizon) == tables(fresh, horizon)
@@ -78,13 +83,7 @@ def test_last_visit_is_the_last_step_there_whatever_was_asked_before(operations)
     index = FleetIndex(AtGoal.STAY, {})
     current = {}
     for vid, path, cell in operations:
-        if path is None:
-            if vid in current:
-                index.remove(vid)
-                del current[vid]
-        else:
-            index.set(vid, path)
-            current[vid] = path
+        change(index, current, vid, path)
         for exclude in (None, vid):
             assert index.last_visit(cell, exclude) == plain_last_visit(current, cell, exclude)
     for cell in [(x, y) for x in range(7) for y in range(7)]:
