@@ -26,6 +26,7 @@ from comcore.planning.tracks import Track, courses_of, xy_arrays
 from comcore.planning.watch import (
     ProblemWatch,
     _first_look_compiled,
+    _fleet_in_range_compiled,
     _order,
     _problem_of_row,
     _row_order,
@@ -212,13 +213,17 @@ def test_the_first_look_at_a_fleet_is_the_same_compiled(fleet, at_goal, headings
     with compiled(False):
         want = _look(index.tracks, index.stay)
     fresh = FleetIndex(at_goal, headings, fleet)  # (tracks with no arrays yet: the look makes them)
-    got, tracks = {}, fresh.tracks
-    for (a, b), steps, row in _first_look_compiled(tracks, fresh.stay):
+    tracks = fresh.tracks
+    got = {}
+    for (a, b), row in _first_look_compiled(tracks, fresh.stay):
         problem = _problem_of_row(a, b, tracks[a], tracks[b], row)
-        got[(a, b)] = (steps, repr(problem))
-        if problem is not None:  # and the order the watch's heap keeps it by, before it is made
-            assert _row_order(a, b, tracks[a], row) == _order(problem)
-    assert got == want
+        got[(a, b)] = repr(problem)
+        assert _row_order(a, b, tracks[a], row) == _order(problem)  # the heap's order, before it is made
+    assert got == {pair: problem for pair, (_, problem) in want.items() if problem != "None"}
+    ids, _, (pa, pb, cuts, ts) = _fleet_in_range_compiled(tracks, fresh.stay)
+    at = cuts.tolist()
+    steps = {(ids[a], ids[b]): ts[at[k] : at[k + 1]].tolist() for k, (a, b) in enumerate(zip(pa, pb, strict=True))}
+    assert steps == {pair: pair_steps for pair, (pair_steps, _) in want.items()}
     for v, tr in fresh.tracks.items():  # and the tracks took views with the right courses
         assert look_kernel.course_array(courses_of(tr.path, headings.get(v))).tolist() == tr.arrays()[2].tolist()
 
@@ -233,7 +238,7 @@ def test_the_watch_starts_the_same_compiled_on_real_traffic(side, n):
     for on in (False, True):
         with compiled(on):
             watch = ProblemWatch(FleetIndex(sc.at_goal, headings, paths))
-        got[on] = (watch.steps, {p: repr(b) for p, b in watch.problems().items()})
+        got[on] = (watch.pairs(), {p: repr(b) for p, b in watch.problems().items()})
     assert got[True] == got[False]
     assert got[True][0]  # (pairs in range: the look was put to work)
 

@@ -41,28 +41,22 @@ def test_watch_equals_the_sweep(fleet, certified, at_goal):
 
 
 @settings(max_examples=150, deadline=None)
-@given(
-    fleets,
-    st.lists(st.tuples(st.sampled_from(IDS), paths), min_size=1, max_size=4),
-    st.sampled_from(list(AtGoal)),
-    st.booleans(),
-)
-def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal, with_old):
-    """Also when told the plan replaced (then the steps before the change are kept, not rescanned)."""
+@given(fleets, st.lists(st.tuples(st.sampled_from(IDS), paths), min_size=1, max_size=4), st.sampled_from(list(AtGoal)))
+def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal):
+    """The pairs' problems kept change by change are those of a watch started on the plans now."""
     index = FleetIndex(at_goal, headings({**fleet, **dict(changes)}), fleet)
     watch = ProblemWatch(index)
     current = dict(fleet)
     for vid, path in changes:
         if path[0] != current.get(vid, path)[0]:
             continue  # a replan keeps her start (and often more: the prefix)
-        old = index.tracks.get(vid) if with_old else None
         current[vid] = path
         index.set(vid, path)
-        watch.update(vid, old)
+        watch.update(vid)
         assert watch.earliest(set()) == sweep_answer(at_goal, current, set())
-        if at_goal is AtGoal.LEAVE:  # (under stay a longer plan adds moored steps to the pairs not rescanned)
-            fresh = ProblemWatch(FleetIndex(at_goal, headings(current), current))
-            assert dict(watch.pairs()) == dict(fresh.pairs())
+        fresh = ProblemWatch(FleetIndex(at_goal, headings(current), current))
+        assert watch.problems() == fresh.problems()
+        assert dict(watch.pairs()) == dict(fresh.pairs())
 
 
 @settings(max_examples=100, deadline=None)

@@ -37,7 +37,7 @@ __all__ = [
     "fleet_first_problems",
     "fleet_in_range",
     "rank_pair_problems",
-    "vessel_pairs",
+    "vessel_problems",
 ]
 
 #: ``courses(...)[0]`` when the plan has a move that is not to a 4-neighbour (``Track`` raises then).
@@ -207,48 +207,42 @@ def rank_pair_problems(xs, ys, cs, ends, stay, pa, pb, cuts, ts, first_only):  #
 
 
 @njit(cache=True)
-def vessel_pairs(fleet, sizes, stay, me, first, last, kept_w, kept_n, kept_ts):  # type: ignore[no-untyped-def]
+def vessel_problems(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-def]
     """The watch's scan of the vessel of rank ``me`` after her plan changed, in one call: every other
-    vessel within range of her at steps ``first..last`` (``search_kernel.in_range``'s answer), with
-    the steps kept from before ``first`` (vessel ``kept_w[i]``'s ``kept_n[i]`` steps, laid end to end
-    in ``kept_ts``) ahead of them, and each pair's first problem (``pair_problems``) on all its steps.
+    vessel within range of her at some step ``0..last`` (``search_kernel.in_range``'s answer), and
+    each such pair's first problem (``pair_problems``) on all the steps it is in range.
 
-    Returns ``(partners, cuts, steps, rows)``: the other vessels' ranks ascending, partner ``k``'s
-    steps ``steps[cuts[k]:cuts[k + 1]]`` ascending, and ``rows[k]`` the pair's first problem (kind
-    ``NO_PROBLEM``, 0, for none). Both vessels' plans are read from the fleet arrays."""
+    Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
+    ascending, and ``rows[k]`` partner ``k``'s first problem. Both plans are read from the fleet
+    arrays."""
     xs, ys, courses, ends, nxt, head = fleet
     n_fleet = ends.shape[0]
-    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], first, last)
+    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], 0, last)
     counts = np.zeros(n_fleet + 1, np.int64)
-    for i in range(kept_w.shape[0]):
-        counts[kept_w[i]] += kept_n[i]
     for i in range(found_w.shape[0]):
         counts[found_w[i]] += 1
-    partners = np.flatnonzero(counts[:n_fleet])
-    cuts = np.zeros(partners.shape[0] + 1, np.int64)
+    near = np.flatnonzero(counts[:n_fleet])
+    cuts = np.zeros(near.shape[0] + 1, np.int64)
     at = np.full(n_fleet, -1, np.int64)  # a partner's next free place in `steps`
-    for k in range(partners.shape[0]):
-        cuts[k + 1] = cuts[k] + counts[partners[k]]
-        at[partners[k]] = cuts[k]
+    for k in range(near.shape[0]):
+        cuts[k + 1] = cuts[k] + counts[near[k]]
+        at[near[k]] = cuts[k]
     steps = np.empty(cuts[-1], np.int64)
-    j = 0
-    for i in range(kept_w.shape[0]):  # the kept steps first (all before `first`), then those found
-        w = kept_w[i]
-        for _ in range(kept_n[i]):
-            steps[at[w]] = kept_ts[j]
-            at[w] += 1
-            j += 1
-    for i in range(found_w.shape[0]):
+    for i in range(found_w.shape[0]):  # (found in step order: each partner's steps ascend)
         w = found_w[i]
         steps[at[w]] = found_t[i]
         at[w] += 1
-    rows = np.zeros((partners.shape[0], 6), np.int64)
-    for k in range(partners.shape[0]):
-        a, b = min(me, partners[k]), max(me, partners[k])
+    partners = np.empty(near.shape[0], np.int64)
+    rows = np.empty((near.shape[0], 6), np.int64)
+    n = 0
+    for k in range(near.shape[0]):
+        a, b = min(me, near[k]), max(me, near[k])
         found = pair_problems(
             xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b],
             stay, steps[cuts[k] : cuts[k + 1]], True,
         )  # fmt: skip
         if found.shape[0]:
-            rows[k] = found[0]
-    return partners, cuts, steps, rows
+            partners[n] = near[k]
+            rows[n] = found[0]
+            n += 1
+    return partners[:n], rows[:n]

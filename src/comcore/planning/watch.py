@@ -20,8 +20,7 @@ that step's vertex conflict comes before every breach from it on.
 
 from __future__ import annotations
 
-from bisect import bisect_left
-from collections.abc import Iterable, Iterator, Mapping, Set
+from collections.abc import Iterator, Mapping, Set
 from heapq import heappop, heappush
 from itertools import chain
 
@@ -41,47 +40,40 @@ Pair = tuple[str, str]
 class ProblemWatch:
     """The problems of the plans held by a :class:`FleetIndex`, pair by pair.
 
-    Call :meth:`update` after every ``index.set(vid, ...)``.
+    Call :meth:`update` after every ``index.set(vid, ...)``. Only the pairs with a problem are
+    kept (most pairs in range have none): a change rescans the changed vessel's whole plan
+    against the others — one compiled call — and touches only the pairs that had or have one.
     """
 
     def __init__(self, index: FleetIndex) -> None:
         self.index = index
-        self.steps: dict[Pair, list[int]] = {}  # the in-range steps of each pair, ascending
-        self.partners: dict[str, set[str]] = {v: set() for v in index.tracks}
         self.best: dict[Pair, Problem] = {}
         self._rows: dict[Pair, list[int]] = {}  # pairs' first problems as compiled rows, made Problems when read
-        self._version: dict[Pair, int] = {}
+        self._with: dict[str, set[str]] = {}  # the vessels each has a problem with
+        self._version: dict[Pair, int] = {}  # moved on whenever a pair's problem is entered or dropped
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
         # The first look at the whole fleet is vectorised or compiled (and needs none of the
         # index's tables, which a plan without conflicts never builds); changes then use them.
         if compiled.on() and len(index.tracks) > 1:
-            for pair, steps, row in _first_look_compiled(index.tracks, index.stay):
-                self._record(pair, steps, row)
+            for pair, row in _first_look_compiled(index.tracks, index.stay):
+                self._record(pair, row)
             return
-        for pair, steps in in_range_steps(index.tracks, index.stay).items():
-            self._record(pair, steps)
+        tracks = index.tracks
+        for (a, b), steps in in_range_steps(tracks, index.stay).items():
+            problem = first_problem(a, b, tracks[a], tracks[b], steps)
+            if problem is not None:
+                self._record((a, b), problem)
 
-    def update(self, vid: str, old: Track | None = None) -> None:
-        """Recompute the pairs of ``vid``, whose plan has just changed in the index.
-
-        With ``old`` (her plan before the change) the in-range steps before the first step where
-        the two plans differ are kept — the others' plans have not changed, so neither have those
-        steps — and only the rest of the new plan is looked at (a replan keeps a prefix)."""
-        tr = self.index.tracks.get(vid)
-        first = old.agrees_until(tr) if old is not None and tr is not None else 0
-        kept: dict[str, list[int]] = {}
-        for w in self.partners.pop(vid, set()):
+    def update(self, vid: str) -> None:
+        """Recompute the pairs of ``vid``, whose plan has just changed in the index."""
+        for w in self._with.pop(vid, ()):
             pair = (vid, w) if vid < w else (w, vid)
-            self.partners[w].discard(vid)
-            steps = self.steps.pop(pair, None)
-            if first and steps and steps[0] < first:
-                kept[w] = steps[: bisect_left(steps, first)]  # (steps ascend)
+            self._with[w].discard(vid)
             self.best.pop(pair, None)
             self._rows.pop(pair, None)
-            self._version[pair] = self._version.get(pair, 0) + 1
-        self.partners[vid] = set()
-        if tr is not None:
-            self._scan(vid, since=first, kept=kept)
+            self._version[pair] += 1
+        if vid in self.index.tracks:
+            self._scan(vid)
 
     def earliest(self, certified: Set[str]) -> Problem | None:
         """The first problem in time among pairs with at least one uncertified vessel.
@@ -148,15 +140,7 @@ class ProblemWatch:
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
             window = range(min(last, last_step) + 1)
-            # The others as they are: up to where her plan changes, the steps the watch has already.
-            first = min(tracks[v].agrees_until(tr) if v in tracks else 0, window.stop)
-            steps: dict[str, list[int]] = {}
-            for w in self.partners.get(v, ()):
-                if w not in changed:
-                    known = self.steps[(v, w) if v < w else (w, v)]
-                    if known[0] < first:
-                        steps[w] = known[: bisect_left(known, first)]
-            _in_range_steps_of(index, v, tr, range(first, window.stop), steps, skip=changed)
+            steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
             for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
                 if c is None:
@@ -165,7 +149,7 @@ class ProblemWatch:
                     d = changed[w].cell(t)
                     if d is not None and abs(c[0] - d[0]) <= CQ_RANGE and abs(c[1] - d[1]) <= CQ_RANGE:
                         steps.setdefault(w, []).append(t)
-            for w, ts in steps.items():  # (each in step order: the known before `first`, the scanned after)
+            for w, ts in steps.items():  # (each in step order)
                 if v in certified and w in certified:
                     continue
                 a, b = (v, w) if v < w else (w, v)
@@ -178,60 +162,62 @@ class ProblemWatch:
         best = min(found, key=_order)
         return best if best.key[0] <= until else None
 
-    def pairs(self) -> Iterable[tuple[Pair, list[int]]]:
-        """Every pair that comes within range, with its in-range steps, in pair order."""
-        return sorted(self.steps.items())
+    def pairs(self) -> list[tuple[Pair, list[int]]]:
+        """Every pair that comes within range in the index's plans now, with its in-range steps, in
+        pair order (a look at the whole fleet: the watch keeps only the pairs with a problem)."""
+        tracks = self.index.tracks
+        if compiled.on() and len(tracks) > 1:
+            ids, _, (pa, pb, cuts, ts) = _fleet_in_range_compiled(tracks, self.index.stay)
+            steps, at = ts.tolist(), cuts.tolist()
+            return [
+                ((ids[a], ids[b]), steps[at[k] : at[k + 1]])
+                for k, (a, b) in enumerate(zip(pa.tolist(), pb.tolist(), strict=True))
+            ]
+        return sorted(in_range_steps(tracks, self.index.stay).items())
 
-    def _scan(self, v: str, *, since: int = 0, kept: dict[str, list[int]] | None = None) -> None:
+    def _scan(self, v: str) -> None:
         index = self.index
         index.ensure_built()  # (before the horizon is read: entering the plans sets it)
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         if compiled.on():  # the scan and every pair's judgement in one call
-            self._scan_compiled(v, since, last, kept if kept is not None else {})
+            self._scan_compiled(v, last)
             return
-        found = _in_range_steps_of(index, v, tr, range(since, last + 1), kept if kept is not None else {})
-        for w, steps in found.items():
-            self._record((v, w) if v < w else (w, v), steps)
+        tracks = index.tracks
+        for w, steps in _in_range_steps_of(index, v, tr, range(last + 1), {}).items():
+            a, b = (v, w) if v < w else (w, v)
+            problem = first_problem(a, b, tracks[a], tracks[b], steps)
+            if problem is not None:
+                self._record((a, b), problem)
 
-    def _scan_compiled(self, v: str, since: int, last: int, kept: dict[str, list[int]]) -> None:
-        """:meth:`_scan` by :func:`look_kernel.vessel_pairs` on the fleet arrays."""
-        import numpy as np
-
+    def _scan_compiled(self, v: str, last: int) -> None:
+        """:meth:`_scan` by :func:`look_kernel.vessel_problems` on the fleet arrays."""
         from comcore.planning import look_kernel  # (numba: imported on first use)
         from comcore.planning.fleet_arrays import arrays_of
 
         fleet = arrays_of(self.index)
-        rank, ids = fleet.rank, fleet.ids
-        kept_w = np.fromiter(map(rank.__getitem__, kept), np.int64, len(kept))
-        kept_n = np.fromiter(map(len, kept.values()), np.int64, len(kept))
-        kept_ts = np.fromiter(chain.from_iterable(kept.values()), np.int64)
-        partners, cuts, steps, rows = look_kernel.vessel_pairs(
-            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], since, last, kept_w, kept_n, kept_ts
+        ids = fleet.ids
+        partners, rows = look_kernel.vessel_problems(
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, fleet.rank[v], last
         )
-        at, all_steps = cuts.tolist(), steps.tolist()
-        for k, (w, row) in enumerate(zip(partners.tolist(), rows.tolist(), strict=True)):
+        for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
-            self._record((v, wid) if v < wid else (wid, v), all_steps[at[k] : at[k + 1]], row)
+            self._record((v, wid) if v < wid else (wid, v), row)
 
-    def _record(self, pair: Pair, steps: list[int], row: list[int] | None = None) -> None:
-        """Enter ``pair`` with its in-range ``steps`` and its first problem (judged here, unless
-        ``row``: the compiled judgement's, :func:`search_kernel.pair_problems`)."""
+    def _record(self, pair: Pair, problem: Problem | list[int]) -> None:
+        """Enter ``pair``'s first problem: a :class:`Problem`, or a row of the compiled judgement
+        (:func:`search_kernel.pair_problems`), made a problem only if it is read (most are not)."""
         a, b = pair
-        tracks = self.index.tracks
-        self.partners[a].add(b)
-        self.partners.setdefault(b, set()).add(a)
-        self.steps[pair] = steps
+        self._with.setdefault(a, set()).add(b)
+        self._with.setdefault(b, set()).add(a)
         version = self._version.get(pair, 0) + 1
         self._version[pair] = version
-        if row is None:
-            problem = first_problem(a, b, tracks[a], tracks[b], steps)
-            if problem is not None:
-                self.best[pair] = problem
-                heappush(self._heap, (_order(problem), pair, version))
-        elif row[0] != NO_PROBLEM:  # the Problem made only if it is read (most are not)
-            self._rows[pair] = row
-            heappush(self._heap, (_row_order(a, b, tracks[a], row), pair, version))
+        if isinstance(problem, Problem):
+            self.best[pair] = problem
+            heappush(self._heap, (_order(problem), pair, version))
+        else:
+            self._rows[pair] = problem
+            heappush(self._heap, (_row_order(a, b, self.index.tracks[a], problem), pair, version))
 
 
 def _in_range_steps_of(
@@ -283,10 +269,22 @@ def _in_range_steps_compiled(
     return found
 
 
-def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tuple[Pair, list[int], list[int]]]:
-    """Every pair within range at some step, with its steps and its first problem's row — the
-    answers of :func:`in_range_steps` and :func:`first_problem`, from :mod:`.look_kernel` in three
-    calls for the fleet. The tracks that had no arrays take views of the fleet's."""
+def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tuple[Pair, list[int]]]:
+    """Every pair with a problem, and its first problem's row — the answers of
+    :func:`in_range_steps` and :func:`first_problem`, from :mod:`.look_kernel` in three calls for
+    the fleet. The tracks that had no arrays take views of the fleet's."""
+    from comcore.planning import look_kernel  # (numba: imported on first use)
+
+    ids, (xs, ys, cs, offsets), (pa, pb, cuts, ts) = _fleet_in_range_compiled(tracks, stay)
+    rows = look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
+    for a, b, row in zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True):
+        if row[0] != NO_PROBLEM:
+            yield (ids[a], ids[b]), row
+
+
+def _fleet_in_range_compiled(tracks: Mapping[str, Track], stay: bool):  # type: ignore[no-untyped-def]
+    """``(ids, (xs, ys, courses, offsets), (pa, pb, cuts, ts))``: the fleet's plans laid end to end
+    and :func:`look_kernel.fleet_in_range` on them (``in_range_steps``' answer, by rank)."""
     import numpy as np
 
     from comcore.planning import look_kernel  # (numba: imported on first use)
@@ -305,11 +303,7 @@ def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tu
         if tr._arrays is None:
             tr.adopt(xs[lo:hi], ys[lo:hi], cs[lo:hi])
     last = max(tr.end for tr in fleet) + 1
-    pa, pb, cuts, ts = look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
-    rows = look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
-    steps, at = ts.tolist(), cuts.tolist()
-    for k, (a, b, row) in enumerate(zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True)):
-        yield (ids[a], ids[b]), steps[at[k] : at[k + 1]], row
+    return ids, (xs, ys, cs, offsets), look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
