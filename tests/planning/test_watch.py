@@ -10,7 +10,7 @@ from comcore.planning.close_quarters import judge_plan
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import earliest_problem
-from comcore.planning.watch import ProblemWatch, judge_pair
+from comcore.planning.watch import ProblemWatch, first_breaches, judge_pair
 
 from .strategies import walks
 
@@ -145,3 +145,18 @@ def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified,
     if expected is not None and expected.key[0] > until:
         expected = None
     assert answer == expected
+
+
+@settings(max_examples=150, deadline=None)
+@given(fleets, st.lists(st.tuples(st.sampled_from(IDS), paths), max_size=3), st.sampled_from(list(AtGoal)))
+def test_the_breaches_are_those_of_every_pair_in_range(fleet, changes, at_goal):
+    """The departures' episodes, judged on the pairs the watch holds a problem for, are every pair's
+    (also after plans changed: under ``stay`` a longer plan moves the horizon on)."""
+    index = FleetIndex(at_goal, headings({**fleet, **dict(changes)}), fleet)
+    watch = ProblemWatch(index)
+    for vid, path in changes:
+        index.set(vid, path)
+        watch.update(vid)
+    tracks = index.tracks
+    every = [ep for (a, b), steps in watch.pairs() for ep in first_breaches(a, b, tracks[a], tracks[b], steps)]
+    assert watch.breaches() == every

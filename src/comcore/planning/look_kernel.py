@@ -25,7 +25,6 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from comcore.planning.array_heap import grown_rows
 from comcore.planning.fleet_arrays import zone_shift
 from comcore.planning.search_kernel import _CQ, in_range, pair_problems
 
@@ -36,7 +35,6 @@ __all__ = [
     "fleet_courses",
     "fleet_first_problems",
     "fleet_in_range",
-    "rank_pair_problems",
     "vessel_problems",
 ]
 
@@ -185,28 +183,6 @@ def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: 
 
 
 @njit(cache=True)
-def rank_pair_problems(xs, ys, cs, ends, stay, pa, pb, cuts, ts, first_only):  # type: ignore[no-untyped-def]
-    """``pair_problems`` for pairs of the fleet arrays' rows (:class:`~.fleet_arrays.FleetArrays`,
-    ranks ``pa[k] < pb[k]``) over their steps ``ts[cuts[k]:cuts[k + 1]]``: rows ``(k, kind, t,
-    episode start, code, bits, episode end)`` in pair order — each pair's first problem (none: no
-    row) with ``first_only``, else the first breach of each of its episodes that has one."""
-    out = np.empty((max(16, pa.shape[0]), 7), np.int64)
-    n = 0
-    for k in range(pa.shape[0]):
-        a, b = pa[k], pb[k]
-        rows = pair_problems(
-            xs[a], ys[a], cs[a], ends[a], xs[b], ys[b], cs[b], ends[b], stay, ts[cuts[k] : cuts[k + 1]], first_only
-        )
-        if n + rows.shape[0] > out.shape[0]:
-            out = grown_rows(out, n, n + rows.shape[0])
-        for i in range(rows.shape[0]):
-            out[n, 0] = k
-            out[n, 1:] = rows[i]
-            n += 1
-    return out[:n]
-
-
-@njit(cache=True)
 def vessel_problems(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-def]
     """The watch's scan of the vessel of rank ``me`` after her plan changed, in one call: every other
     vessel within range of her at some step ``0..last`` (``search_kernel.in_range``'s answer), and
@@ -215,6 +191,28 @@ def vessel_problems(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-de
     Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
     ascending, and ``rows[k]`` partner ``k``'s first problem. Both plans are read from the fleet
     arrays."""
+    xs, ys, courses, ends, nxt, head = fleet
+    near, cuts, steps = _partners(fleet, sizes, stay, me, last)
+    partners = np.empty(near.shape[0], np.int64)
+    rows = np.empty((near.shape[0], 6), np.int64)
+    n = 0
+    for k in range(near.shape[0]):
+        a, b = min(me, near[k]), max(me, near[k])
+        found = pair_problems(
+            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b],
+            stay, steps[cuts[k] : cuts[k + 1]], True,
+        )  # fmt: skip
+        if found.shape[0]:
+            partners[n] = near[k]
+            rows[n] = found[0]
+            n += 1
+    return partners[:n], rows[:n]
+
+
+@njit(cache=True)
+def _partners(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-def]
+    """``(near, cuts, steps)``: the vessels within range of ``me`` at some step ``0..last``, ascending,
+    and vessel ``near[k]``'s steps in range, ``steps[cuts[k]:cuts[k + 1]]`` ascending."""
     xs, ys, courses, ends, nxt, head = fleet
     n_fleet = ends.shape[0]
     found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], 0, last)
@@ -232,17 +230,4 @@ def vessel_problems(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-de
         w = found_w[i]
         steps[at[w]] = found_t[i]
         at[w] += 1
-    partners = np.empty(near.shape[0], np.int64)
-    rows = np.empty((near.shape[0], 6), np.int64)
-    n = 0
-    for k in range(near.shape[0]):
-        a, b = min(me, near[k]), max(me, near[k])
-        found = pair_problems(
-            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b],
-            stay, steps[cuts[k] : cuts[k + 1]], True,
-        )  # fmt: skip
-        if found.shape[0]:
-            partners[n] = near[k]
-            rows[n] = found[0]
-            n += 1
-    return partners[:n], rows[:n]
+    return near, cuts, steps

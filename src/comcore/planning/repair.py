@@ -46,7 +46,7 @@ from comcore.planning.problems import Problem, Situation, conflict_situation, ep
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
-from comcore.planning.watch import ProblemWatch, pair_breaches
+from comcore.planning.watch import ProblemWatch
 
 __all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
@@ -429,7 +429,7 @@ def _encounter(
 
 def _departures(watch: ProblemWatch) -> list[Departure]:
     """Every breach episode of the final plan (the judge's episodes, pair by pair from the watch)."""
-    episodes = pair_breaches(watch.index, list(watch.pairs()))
+    episodes = watch.breaches()
     episodes.sort(key=lambda e: (e.start, e.a, e.b))
     out = []
     for ep in episodes:

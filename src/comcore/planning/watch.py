@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Set
 from heapq import heappop, heappush
-from itertools import chain
 
 from comcore.model.conflict import Conflict
 from comcore.model.geometry import Cell
@@ -32,7 +31,7 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
-__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches", "pair_breaches"]
+__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches"]
 
 Pair = tuple[str, str]
 
@@ -174,6 +173,18 @@ class ProblemWatch:
                 for k, (a, b) in enumerate(zip(pa.tolist(), pb.tolist(), strict=True))
             ]
         return sorted(in_range_steps(tracks, self.index.stay).items())
+
+    def breaches(self) -> list[Episode]:
+        """The first breach of each episode with one, of every pair in the index's plans now
+        (:func:`first_breaches` of every pair of :meth:`pairs`, in pair order). Only the pairs the
+        watch holds a problem for are judged: a pair with a breach has a first problem."""
+        tracks, stay = self.index.tracks, self.index.stay
+        last = max(tr.end for tr in tracks.values()) + 1 if tracks else 0  # (under stay: as `pairs`)
+        out = []
+        for a, b in sorted(self.best.keys() | self._rows.keys()):
+            steps = _in_range_steps_small(tracks, [a, b], stay, last).get((a, b), [])
+            out.extend(first_breaches(a, b, tracks[a], tracks[b], steps))
+        return out
 
     def _scan(self, v: str) -> None:
         index = self.index
@@ -453,38 +464,6 @@ def _episode_of_row(a: str, b: str, row: list[int]) -> Episode:
     _, rule, what = next(r for r in _RULES if bits & r[0])
     ep.breaches = [(t, rule, what)]
     return ep
-
-
-def _rank_pair_rows(
-    index: FleetIndex, pairs: list[Pair], steps: list[list[int]], *, first_only: bool
-) -> list[list[int]]:
-    """:func:`look_kernel.rank_pair_problems` on ``pairs`` (ids, ``a < b``) of the index's vessels,
-    read from its fleet arrays: rows ``(k, kind, t, start, code, bits, end)`` for ``pairs[k]``."""
-    import numpy as np
-
-    from comcore.planning import look_kernel  # (numba: imported on first use)
-    from comcore.planning.fleet_arrays import arrays_of
-
-    fleet = arrays_of(index)
-    rank = fleet.rank
-    pa = np.array([rank[a] for a, _ in pairs], np.int64)
-    pb = np.array([rank[b] for _, b in pairs], np.int64)
-    cuts = np.zeros(len(pairs) + 1, np.int64)
-    np.cumsum([len(ts) for ts in steps], out=cuts[1:])
-    ts = np.fromiter(chain.from_iterable(steps), np.int64, int(cuts[-1]))
-    return look_kernel.rank_pair_problems(
-        fleet.xs, fleet.ys, fleet.courses, fleet.ends, index.stay, pa, pb, cuts, ts, first_only
-    ).tolist()
-
-
-def pair_breaches(index: FleetIndex, pairs: list[tuple[Pair, list[int]]]) -> list[Episode]:
-    """``first_breaches`` of each pair of ``pairs`` (with its in-range steps), of the index's plans
-    (compiled if it may: one call for all)."""
-    tracks = index.tracks
-    if not compiled.on():
-        return [ep for (a, b), steps in pairs for ep in first_breaches(a, b, tracks[a], tracks[b], steps)]
-    rows = _rank_pair_rows(index, [p for p, _ in pairs], [s for _, s in pairs], first_only=False)
-    return [_episode_of_row(*pairs[row[0]][0], row[1:]) for row in rows]
 
 
 def _pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
