@@ -20,7 +20,7 @@ fleets = st.dictionaries(st.sampled_from(IDS), paths, min_size=2, max_size=5)
 
 
 def headings(fleet):
-    return {v: Heading(IDS.index(v) % 4) for v in fleet}
+    return {v: None if v == "e" else Heading(IDS.index(v) % 4) for v in fleet}  # ("e": no initial heading)
 
 
 def sweep_answer(at_goal, fleet, certified):
@@ -40,19 +40,31 @@ def test_watch_equals_the_sweep(fleet, certified, at_goal):
     assert watch.earliest(certified) == sweep_answer(at_goal, fleet, certified)
 
 
-@settings(max_examples=150, deadline=None)
-@given(fleets, st.lists(st.tuples(st.sampled_from(IDS), paths), min_size=1, max_size=4), st.sampled_from(list(AtGoal)))
-def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal):
-    """The pairs' problems kept change by change are those of a watch started on the plans now."""
-    index = FleetIndex(at_goal, headings({**fleet, **dict(changes)}), fleet)
+@settings(max_examples=300, deadline=None)
+@given(
+    fleets,
+    st.lists(st.tuples(st.sampled_from(IDS), paths, st.integers(0, 8)), min_size=1, max_size=4),
+    st.sampled_from(list(AtGoal)),
+    st.booleans(),
+)
+def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal, with_old):
+    """The pairs' problems kept change by change are those of a watch started on the plans now —
+    also when told the plan replaced (then only the rest from the first step that changed is
+    scanned, and a pair's problem before it kept). A change keeps a prefix of the old plan of
+    some length, as a replan does."""
+    index = FleetIndex(at_goal, headings(fleet), fleet)
     watch = ProblemWatch(index)
     current = dict(fleet)
-    for vid, path in changes:
-        if path[0] != current.get(vid, path)[0]:
-            continue  # a replan keeps her start (and often more: the prefix)
+    for vid, rest, keep in changes:
+        if vid not in current:
+            continue
+        old_path = current[vid]
+        prefix = old_path[: min(keep, len(old_path) - 1) + 1]
+        path = prefix + tuple((prefix[-1][0] + x - rest[0][0], prefix[-1][1] + y - rest[0][1]) for x, y in rest[1:])
+        old = index.tracks[vid] if with_old else None
         current[vid] = path
         index.set(vid, path)
-        watch.update(vid)
+        watch.update(vid, old)
         assert watch.earliest(set()) == sweep_answer(at_goal, current, set())
         fresh = ProblemWatch(FleetIndex(at_goal, headings(current), current))
         assert watch.problems() == fresh.problems()

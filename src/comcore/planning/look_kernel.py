@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, in_range, pair_problems
+from comcore.planning.search_kernel import _CQ, _GONE, _cell_at, in_range, pair_problems
 
 __all__ = [
     "BAD_MOVE",
@@ -183,39 +183,68 @@ def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: 
 
 
 @njit(cache=True)
-def vessel_problems(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-def]
-    """The watch's scan of the vessel of rank ``me`` after her plan changed, in one call: every other
-    vessel within range of her at some step ``0..last`` (``search_kernel.in_range``'s answer), and
-    each such pair's first problem (``pair_problems``) on all the steps it is in range.
+def vessel_problems(fleet, sizes, stay, me, first, last, keep):  # type: ignore[no-untyped-def]
+    """The watch's scan of the vessel of rank ``me`` after her plan changed from step ``first`` on, in
+    one call: every other vessel within range of her at some step ``first..last``
+    (``search_kernel.in_range``'s answer), and each such pair's first problem (``pair_problems``) on
+    its in-range steps from there — with, for a pair in range at ``first``, the run of steps in
+    range just before it (walked back on the two plans), so that the episode is judged from its
+    entry. The pairs with the vessels of ``keep`` (ranks: their first problem lies before the
+    change) are not judged.
 
     Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
     ascending, and ``rows[k]`` partner ``k``'s first problem. Both plans are read from the fleet
     arrays."""
     xs, ys, courses, ends, nxt, head = fleet
-    near, cuts, steps = _partners(fleet, sizes, stay, me, last)
+    near, cuts, steps = _partners(fleet, sizes, stay, me, first, last)
+    kept = np.zeros(ends.shape[0], np.bool_)
+    for i in range(keep.shape[0]):
+        kept[keep[i]] = True
     partners = np.empty(near.shape[0], np.int64)
     rows = np.empty((near.shape[0], 6), np.int64)
     n = 0
     for k in range(near.shape[0]):
-        a, b = min(me, near[k]), max(me, near[k])
+        w = near[k]
+        if kept[w]:
+            continue
+        ts = steps[cuts[k] : cuts[k + 1]]
+        if first > 0 and ts[0] == first:
+            t = first - 1
+            while t >= 0 and _within(xs, ys, ends, stay, me, w, t):
+                t -= 1
+            run = first - 1 - t  # in range at t + 1 .. first - 1 too
+            if run > 0:
+                longer = np.empty(run + ts.shape[0], np.int64)
+                for i in range(run):
+                    longer[i] = t + 1 + i
+                longer[run:] = ts
+                ts = longer
+        a, b = min(me, w), max(me, w)
         found = pair_problems(
-            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b],
-            stay, steps[cuts[k] : cuts[k + 1]], True,
+            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b], stay, ts, True
         )  # fmt: skip
         if found.shape[0]:
-            partners[n] = near[k]
+            partners[n] = w
             rows[n] = found[0]
             n += 1
     return partners[:n], rows[:n]
 
 
+@njit(cache=True, inline="always")
+def _within(xs, ys, ends, stay, a, b, t):  # type: ignore[no-untyped-def]
+    """Whether vessels ``a`` and ``b`` are both there and within close-quarters range at step ``t``."""
+    ax, ay = _cell_at(xs, ys, ends, stay, a, t)
+    bx, by = _cell_at(xs, ys, ends, stay, b, t)
+    return ax != _GONE and bx != _GONE and -_CQ <= ax - bx <= _CQ and -_CQ <= ay - by <= _CQ
+
+
 @njit(cache=True)
-def _partners(fleet, sizes, stay, me, last):  # type: ignore[no-untyped-def]
-    """``(near, cuts, steps)``: the vessels within range of ``me`` at some step ``0..last``, ascending,
+def _partners(fleet, sizes, stay, me, first, last):  # type: ignore[no-untyped-def]
+    """``(near, cuts, steps)``: the vessels within range of ``me`` at some step ``first..last``, ascending,
     and vessel ``near[k]``'s steps in range, ``steps[cuts[k]:cuts[k + 1]]`` ascending."""
     xs, ys, courses, ends, nxt, head = fleet
     n_fleet = ends.shape[0]
-    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], 0, last)
+    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], first, last)
     counts = np.zeros(n_fleet + 1, np.int64)
     for i in range(found_w.shape[0]):
         counts[found_w[i]] += 1

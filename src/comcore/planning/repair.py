@@ -197,7 +197,7 @@ def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # t
         old = index.tracks[s.vessel]
         paths[s.vessel] = _spliced(paths[s.vessel], s)
         index.set(s.vessel, paths[s.vessel])
-        watch.update(s.vessel)
+        watch.update(s.vessel, old)
         if old.path is not paths[s.vessel]:
             path_arrays.forget(old.path)  # (its note would keep it alive to the end of the solve)
 

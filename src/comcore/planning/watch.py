@@ -40,8 +40,9 @@ class ProblemWatch:
     """The problems of the plans held by a :class:`FleetIndex`, pair by pair.
 
     Call :meth:`update` after every ``index.set(vid, ...)``. Only the pairs with a problem are
-    kept (most pairs in range have none): a change rescans the changed vessel's whole plan
-    against the others — one compiled call — and touches only the pairs that had or have one.
+    kept (most pairs in range have none): a change rescans the changed vessel's plan from where it
+    changed against the others — one compiled call — and touches only the pairs that had or have
+    one.
     """
 
     def __init__(self, index: FleetIndex) -> None:
@@ -49,6 +50,7 @@ class ProblemWatch:
         self.best: dict[Pair, Problem] = {}
         self._rows: dict[Pair, list[int]] = {}  # pairs' first problems as compiled rows, made Problems when read
         self._with: dict[str, set[str]] = {}  # the vessels each has a problem with
+        self._at: dict[Pair, int] = {}  # the last step each pair's first problem reads (a swap's: the next)
         self._version: dict[Pair, int] = {}  # moved on whenever a pair's problem is entered or dropped
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
         # The first look at the whole fleet is vectorised or compiled (and needs none of the
@@ -63,16 +65,30 @@ class ProblemWatch:
             if problem is not None:
                 self._record((a, b), problem)
 
-    def update(self, vid: str) -> None:
-        """Recompute the pairs of ``vid``, whose plan has just changed in the index."""
+    def update(self, vid: str, old: Track | None = None) -> None:
+        """Recompute the pairs of ``vid``, whose plan has just changed in the index.
+
+        With ``old`` (her plan before the change) only the rest of the new plan from the first step
+        where the two differ is scanned (a replan keeps a prefix): a pair whose first problem reads
+        only steps before that one keeps it (nothing before it changed either), and a pair in
+        range at that step is judged from the entry of its episode."""
+        tr = self.index.tracks.get(vid)
+        first = _unchanged_until(old, tr) if old is not None and tr is not None else 0
+        keep = set()
         for w in self._with.pop(vid, ()):
             pair = (vid, w) if vid < w else (w, vid)
+            if self._at[pair] < first:
+                keep.add(w)  # (still the pair's first problem)
+                continue
             self._with[w].discard(vid)
             self.best.pop(pair, None)
             self._rows.pop(pair, None)
+            del self._at[pair]
             self._version[pair] += 1
-        if vid in self.index.tracks:
-            self._scan(vid)
+        if keep:
+            self._with[vid] = keep
+        if tr is not None:
+            self._scan(vid, first, keep)
 
     def earliest(self, certified: Set[str]) -> Problem | None:
         """The first problem in time among pairs with at least one uncertified vessel.
@@ -186,30 +202,37 @@ class ProblemWatch:
             out.extend(first_breaches(a, b, tracks[a], tracks[b], steps))
         return out
 
-    def _scan(self, v: str) -> None:
+    def _scan(self, v: str, first: int = 0, keep: Set[str] = frozenset()) -> None:
+        """Judge ``v``'s pairs on her plan from step ``first`` on (see :meth:`update`), but those with
+        the vessels of ``keep``."""
         index = self.index
         index.ensure_built()  # (before the horizon is read: entering the plans sets it)
         tr = index.tracks[v]
         last = index.horizon if index.stay else tr.end  # moored (stay): present to the horizon and beyond
         if compiled.on():  # the scan and every pair's judgement in one call
-            self._scan_compiled(v, last)
+            self._scan_compiled(v, first, last, keep)
             return
         tracks = index.tracks
-        for w, steps in _in_range_steps_of(index, v, tr, range(last + 1), {}).items():
+        for w, steps in _in_range_steps_of(index, v, tr, range(first, last + 1), {}, skip=keep).items():
+            if first and steps[0] == first:
+                steps = _run_before(tr, tracks[w], first) + steps
             a, b = (v, w) if v < w else (w, v)
             problem = first_problem(a, b, tracks[a], tracks[b], steps)
             if problem is not None:
                 self._record((a, b), problem)
 
-    def _scan_compiled(self, v: str, last: int) -> None:
+    def _scan_compiled(self, v: str, first: int, last: int, keep: Set[str]) -> None:
         """:meth:`_scan` by :func:`look_kernel.vessel_problems` on the fleet arrays."""
+        import numpy as np
+
         from comcore.planning import look_kernel  # (numba: imported on first use)
         from comcore.planning.fleet_arrays import arrays_of
 
         fleet = arrays_of(self.index)
-        ids = fleet.ids
+        ids, rank = fleet.ids, fleet.rank
+        kept = np.fromiter(map(rank.__getitem__, keep), np.int64, len(keep))
         partners, rows = look_kernel.vessel_problems(
-            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, fleet.rank[v], last
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], first, last, kept
         )
         for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
@@ -225,10 +248,38 @@ class ProblemWatch:
         self._version[pair] = version
         if isinstance(problem, Problem):
             self.best[pair] = problem
+            self._at[pair] = (problem.key[0] + 1) // 2  # (key[0]: 2t, or 2t + 1 for a swap from t to t + 1)
             heappush(self._heap, (_order(problem), pair, version))
         else:
             self._rows[pair] = problem
+            self._at[pair] = problem[1] + (problem[0] == SWAP)
             heappush(self._heap, (_row_order(a, b, self.index.tracks[a], problem), pair, version))
+
+
+def _unchanged_until(old: Track, new: Track) -> int:
+    """A step before which ``new`` reads as ``old`` to a judge — the same cells, the same courses
+    (with no initial heading, a vessel's course before her first move is that move's: unchanged
+    only if she made it before the plans differ), under way alike (a plan of one cell never is)."""
+    if old.end == 0 or new.end == 0:
+        return 0
+    first = old.agrees_until(new)
+    if old.heading is None:
+        path = old.path
+        moved = next((t for t in range(1, first) if path[t] != path[t - 1]), None)
+        if moved is None:
+            return 0
+    return first
+
+
+def _run_before(ta: Track, tb: Track, first: int) -> list[int]:
+    """The steps just before ``first`` at which the two are within range, back to the first of the run."""
+    t = first - 1
+    while t >= 0:
+        ca, cb = ta.cell(t), tb.cell(t)
+        if ca is None or cb is None or abs(ca[0] - cb[0]) > CQ_RANGE or abs(ca[1] - cb[1]) > CQ_RANGE:
+            break
+        t -= 1
+    return list(range(t + 1, first))
 
 
 def _in_range_steps_of(
