@@ -509,3 +509,27 @@ def test_the_arrays_die_with_their_index():
             solve(sc)
         after = _alive_mirrors()
     assert after <= before
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    big_fleets,
+    st.dictionaries(st.sampled_from("abcdefgh"), walks(12), min_size=1, max_size=2),
+    st.sets(st.sampled_from("abcdefgh")),
+    st.integers(0, 30),
+    st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]),
+    st.dictionaries(st.sampled_from("abcdefgh"), headings_or_none),
+)
+def test_a_trial_is_judged_the_same_compiled(fleet, trial, certified, until, at_goal, headings):
+    """`earliest_if`'s compiled scan and judgement of a trial track against the fleet arrays, against
+    the Python loops — certified vessels among the changed ones too (their pairs with certified
+    vessels left out)."""
+    trial = {v: p for v, p in trial.items() if v in fleet}
+    got = {}
+    for on in (False, True):
+        with compiled(on):
+            index = FleetIndex(at_goal, headings, fleet)
+            watch = ProblemWatch(index)
+            changed = {v: Track(p, headings.get(v), at_goal) for v, p in trial.items()}
+            got[on] = repr(watch.earliest_if(changed, certified, until))
+    assert got[True] == got[False]

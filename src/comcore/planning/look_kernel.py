@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, _GONE, _cell_at, in_range, pair_problems
+from comcore.planning.search_kernel import _CQ, _GONE, _at, _cell_at, in_range, pair_problems
 
 __all__ = [
     "BAD_MOVE",
@@ -183,34 +183,34 @@ def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: 
 
 
 @njit(cache=True)
-def vessel_problems(fleet, sizes, stay, me, first, last, keep):  # type: ignore[no-untyped-def]
-    """The watch's scan of the vessel of rank ``me`` after her plan changed from step ``first`` on, in
-    one call: every other vessel within range of her at some step ``first..last``
-    (``search_kernel.in_range``'s answer), and each such pair's first problem (``pair_problems``) on
-    its in-range steps from there — with, for a pair in range at ``first``, the run of steps in
-    range just before it (walked back on the two plans), so that the episode is judged from its
-    entry. The pairs with the vessels of ``keep`` (ranks: their first problem lies before the
-    change) are not judged.
+def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last, skip):  # type: ignore[no-untyped-def]
+    """The pairs of the vessel of rank ``me`` on the plan ``oxs, oys`` (courses ``ocs``, last step
+    ``own_end``: her row of the fleet arrays, or a trial in its place) from step ``first`` on, in one
+    call: every other vessel within range of her at some step ``first..last``
+    (``search_kernel.in_range``'s answer) but those of ``skip`` (ranks), and each such pair's first
+    problem (``pair_problems``) on its in-range steps from there — with, for a pair in range at
+    ``first``, the run of steps in range just before it (walked back on the two plans), so that
+    the episode is judged from its entry.
 
     Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
-    ascending, and ``rows[k]`` partner ``k``'s first problem. Both plans are read from the fleet
-    arrays."""
+    ascending, and ``rows[k]`` partner ``k``'s first problem."""
     xs, ys, courses, ends, nxt, head = fleet
-    near, cuts, steps = _partners(fleet, sizes, stay, me, first, last)
-    kept = np.zeros(ends.shape[0], np.bool_)
-    for i in range(keep.shape[0]):
-        kept[keep[i]] = True
+    found_w, found_t = in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last)
+    near, cuts, steps = _grouped(found_w, found_t, ends.shape[0])
+    skipped = np.zeros(ends.shape[0], np.bool_)
+    for i in range(skip.shape[0]):
+        skipped[skip[i]] = True
     partners = np.empty(near.shape[0], np.int64)
     rows = np.empty((near.shape[0], 6), np.int64)
     n = 0
     for k in range(near.shape[0]):
         w = near[k]
-        if kept[w]:
+        if skipped[w]:
             continue
         ts = steps[cuts[k] : cuts[k + 1]]
         if first > 0 and ts[0] == first:
             t = first - 1
-            while t >= 0 and _within(xs, ys, ends, stay, me, w, t):
+            while t >= 0 and _within(oxs, oys, own_end, xs, ys, ends, stay, w, t):
                 t -= 1
             run = first - 1 - t  # in range at t + 1 .. first - 1 too
             if run > 0:
@@ -219,10 +219,10 @@ def vessel_problems(fleet, sizes, stay, me, first, last, keep):  # type: ignore[
                     longer[i] = t + 1 + i
                 longer[run:] = ts
                 ts = longer
-        a, b = min(me, w), max(me, w)
-        found = pair_problems(
-            xs[a], ys[a], courses[a], ends[a], xs[b], ys[b], courses[b], ends[b], stay, ts, True
-        )  # fmt: skip
+        if w < me:  # (ranks in id order: the pair's first vessel first)
+            found = pair_problems(xs[w], ys[w], courses[w], ends[w], oxs, oys, ocs, own_end, stay, ts, True)
+        else:
+            found = pair_problems(oxs, oys, ocs, own_end, xs[w], ys[w], courses[w], ends[w], stay, ts, True)
         if found.shape[0]:
             partners[n] = w
             rows[n] = found[0]
@@ -231,20 +231,18 @@ def vessel_problems(fleet, sizes, stay, me, first, last, keep):  # type: ignore[
 
 
 @njit(cache=True, inline="always")
-def _within(xs, ys, ends, stay, a, b, t):  # type: ignore[no-untyped-def]
-    """Whether vessels ``a`` and ``b`` are both there and within close-quarters range at step ``t``."""
-    ax, ay = _cell_at(xs, ys, ends, stay, a, t)
+def _within(oxs, oys, own_end, xs, ys, ends, stay, b, t):  # type: ignore[no-untyped-def]
+    """Whether the vessel on ``oxs, oys`` and vessel ``b`` are both there and within close-quarters
+    range at step ``t``."""
+    ax, ay = _at(oxs, oys, own_end, stay, t)
     bx, by = _cell_at(xs, ys, ends, stay, b, t)
     return ax != _GONE and bx != _GONE and -_CQ <= ax - bx <= _CQ and -_CQ <= ay - by <= _CQ
 
 
 @njit(cache=True)
-def _partners(fleet, sizes, stay, me, first, last):  # type: ignore[no-untyped-def]
-    """``(near, cuts, steps)``: the vessels within range of ``me`` at some step ``first..last``, ascending,
-    and vessel ``near[k]``'s steps in range, ``steps[cuts[k]:cuts[k + 1]]`` ascending."""
-    xs, ys, courses, ends, nxt, head = fleet
-    n_fleet = ends.shape[0]
-    found_w, found_t = in_range(fleet, sizes, stay, me, xs[me], ys[me], ends[me], first, last)
+def _grouped(found_w, found_t, n_fleet):  # type: ignore[no-untyped-def]
+    """``in_range``'s ``(others, steps)`` by vessel: ``(near, cuts, steps)``, the vessels ascending and
+    vessel ``near[k]``'s steps ``steps[cuts[k]:cuts[k + 1]]`` ascending."""
     counts = np.zeros(n_fleet + 1, np.int64)
     for i in range(found_w.shape[0]):
         counts[found_w[i]] += 1

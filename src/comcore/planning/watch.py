@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Set
 from heapq import heappop, heappush
+from operator import itemgetter
 
 from comcore.model.conflict import Conflict
 from comcore.model.geometry import Cell
@@ -151,11 +152,16 @@ class ProblemWatch:
         last_step = until // 2
         tracks = index.tracks
         movers = sorted(changed)
+        rows: list[tuple[tuple, str, str, Track, list[int]]] = []  # type: ignore[type-arg]
         for i, v in enumerate(movers):
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
             window = range(min(last, last_step) + 1)
-            steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
+            if compiled.on() and v in tracks:  # the others as they are: scanned and judged in one call
+                steps: dict[str, list[int]] = {}
+                rows.extend(self._trial_rows(v, tr, window.stop - 1, changed, certified))
+            else:
+                steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)
             for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
                 if c is None:
@@ -172,10 +178,44 @@ class ProblemWatch:
                 problem = first_problem(a, b, ta, tb, ts)
                 if problem is not None:
                     found.append(problem)
+        if rows:  # (the compiled rows: only the first made a problem)
+            order, a, b, ta, row = min(rows, key=itemgetter(0))
+            problem = _problem_of_row(a, b, ta, changed.get(b) or tracks[b], row)
+            assert problem is not None
+            found.append(problem)
         if not found:
             return None
         best = min(found, key=_order)
         return best if best.key[0] <= until else None
+
+    def _trial_rows(
+        self, v: str, tr: Track, last: int, changed: Mapping[str, Track], certified: Set[str]
+    ) -> Iterator[tuple[tuple, str, str, Track, list[int]]]:  # type: ignore[type-arg]
+        """For :meth:`earliest_if`: the first problems up to step ``last`` of ``v`` on the trial track
+        ``tr`` with the vessels not in ``changed`` (nor, if she is certified, in ``certified``), by
+        :func:`look_kernel.vessel_problems` on the fleet arrays: ``(order, a, b, a's track, row)``."""
+        import numpy as np
+
+        from comcore.planning import look_kernel  # (numba: imported on first use)
+        from comcore.planning.fleet_arrays import arrays_of
+
+        index = self.index
+        fleet = arrays_of(index)
+        ids, rank = fleet.ids, fleet.rank
+        skip = [w for w in changed if w in rank]
+        if v in certified:
+            skip.extend(w for w in certified if w in rank)
+        xs, ys, cs = tr.arrays()
+        partners, rows = look_kernel.vessel_problems(
+            fleet.kernel_args(), fleet.kernel_sizes(), index.stay, rank[v], xs, ys, cs, tr.end, 0, last,
+            np.fromiter(map(rank.__getitem__, skip), np.int64, len(skip)),
+        )  # fmt: skip
+        tracks = index.tracks
+        for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
+            wid = ids[w]
+            a, b = (v, wid) if v < wid else (wid, v)
+            ta = tr if a == v else tracks[a]
+            yield _row_order(a, b, ta, row), a, b, ta, row
 
     def pairs(self) -> list[tuple[Pair, list[int]]]:
         """Every pair that comes within range in the index's plans now, with its in-range steps, in
@@ -230,9 +270,10 @@ class ProblemWatch:
 
         fleet = arrays_of(self.index)
         ids, rank = fleet.ids, fleet.rank
+        tr = self.index.tracks[v]
         kept = np.fromiter(map(rank.__getitem__, keep), np.int64, len(keep))
         partners, rows = look_kernel.vessel_problems(
-            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], first, last, kept
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last, kept
         )
         for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
