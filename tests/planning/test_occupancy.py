@@ -77,14 +77,16 @@ cells = st.tuples(st.integers(0, 6), st.integers(0, 6))
 
 @settings(max_examples=80, deadline=None)
 @given(st.lists(st.tuples(st.sampled_from(["a", "b", "c", "d"]), st.one_of(st.none(), paths), cells), max_size=12))
-def test_last_visit_is_the_last_step_there_whatever_was_asked_before(operations):
+def test_last_visit_and_t_static_are_the_plain_definitions_whatever_was_asked_before(operations):
     # Only the cells asked about (and every plan's last cell) have their visits kept: a cell first
     # asked about part way must be read off the plans then, and kept up to date after.
     index = FleetIndex(AtGoal.STAY, {})
     current = {}
     for vid, path, cell in operations:
         change(index, current, vid, path)
-        for exclude in (None, vid):
+        for exclude in (None, vid, "a"):
             assert index.last_visit(cell, exclude) == plain_last_visit(current, cell, exclude)
+            latest = max((len(p) - 1 for v, p in current.items() if v != exclude), default=-1)
+            assert index.t_static(exclude) == latest + 1  # (the step after the last arrival but hers)
     for cell in [(x, y) for x in range(7) for y in range(7)]:
         assert index.last_visit(cell, "a") == plain_last_visit(current, cell, "a")

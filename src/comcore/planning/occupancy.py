@@ -13,6 +13,7 @@ costs the length of the plans changed, not of the whole fleet's.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from heapq import heappop, heappush
 from typing import Any
 
 from comcore.model.conflict import Path
@@ -59,7 +60,9 @@ class FleetIndex:
         self.keep_tables = (not compiled.on()) if tables is None else tables
         self._ready = False  # the dictionaries exist and are up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
-        self._latest: tuple[int, int] = (-1, -1)  # (version, the latest arrival of all)
+        self._by_end: list[
+            tuple[int, str]
+        ] = []  # (-end, vessel) per plan entered, latest first; stale ones dropped when read
         self.mirror: Any = None  # the compiled loops' flat arrays of these plans (fleet_arrays.arrays_of)
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
@@ -83,6 +86,7 @@ class FleetIndex:
         track = Track(path, self.headings.get(vid), self.at_goal)
         self.tracks[vid] = track
         self.ends[vid] = track.end
+        heappush(self._by_end, (-track.end, vid))
         if self._built:
             self._add(vid, track)
 
@@ -104,6 +108,7 @@ class FleetIndex:
             self._extend(new.end + 1)  # under stay, the old plan's mooring is entered for the new steps too
         self.tracks[vid] = new
         self.ends[vid] = new.end
+        heappush(self._by_end, (-new.end, vid))
         # Past both ends the two agree: gone, or moored on the same cell (the goal).
         same_rest = not self.stay or old.path[-1] == new.path[-1]
         last = min(max(old.end, new.end) + 1, self.horizon) if same_rest else self.horizon
@@ -211,13 +216,22 @@ class FleetIndex:
 
     # -- queries, leaving one vessel out --------------------------------------------------
     def t_static(self, exclude: str | None) -> int:
-        """The first step from which every vessel but ``exclude`` has arrived or left."""
-        if self._latest[0] != self.version:
-            self._latest = (self.version, max(self.ends.values(), default=-1))
-        latest = self._latest[1]
-        if self.ends.get(exclude, -1) < latest:
-            return latest + 1  # the vessel left out is not the last to arrive
-        return max((e for v, e in self.ends.items() if v != exclude), default=-1) + 1
+        """The first step from which every vessel but ``exclude`` has arrived or left (the latest
+        arrival read off a heap of the plans' ends, not a pass over the fleet)."""
+        heap, ends = self._by_end, self.ends
+        aside = None
+        while heap:
+            end, vid = heap[0]
+            if ends.get(vid) != -end:
+                heappop(heap)  # a plan since replaced or removed
+            elif vid == exclude:
+                aside = heappop(heap)  # (put back below: hers is asked about again)
+            else:
+                break
+        latest = -heap[0][0] if heap else -1
+        if aside is not None:
+            heappush(heap, aside)
+        return latest + 1
 
     def occupied(self, cell: Cell, t: int, exclude: str | None) -> bool:
         self.ensure_tables()
