@@ -97,7 +97,7 @@ class HeadingAStar:
         )  # fmt: skip
         if not len(cells):
             raise _no_path(vessel)
-        path = tuple(map(tuple, cells.tolist()))
+        path = tuple(zip(*cells.T.tolist(), strict=True))  # (cells as tuples: zip makes them in C)
         path_arrays.note(path, cells[:, 0].copy(), cells[:, 1].copy())  # (read again by the watch and the index)
         return path
 

@@ -305,7 +305,7 @@ class SpaceTimePlanner:
         self.expansions += expansions
         if not found:
             return None
-        path = prefix + tuple(map(tuple, cells.tolist()))
+        path = prefix + tuple(zip(*cells.T.tolist(), strict=True))  # (cells as tuples: zip makes them in C)
         xs, ys = (oxs[: t0 + 1], cells[:, 0]), (oys[: t0 + 1], cells[:, 1])
         if found == search_kernel.FOUND_RESUME:
             assert follow is not None
