@@ -192,28 +192,11 @@ class ProblemWatch:
         self, v: str, tr: Track, last: int, changed: Mapping[str, Track], certified: Set[str]
     ) -> Iterator[tuple[tuple, str, str, Track, list[int]]]:  # type: ignore[type-arg]
         """For :meth:`earliest_if`: the first problems up to step ``last`` of ``v`` on the trial track
-        ``tr`` with the vessels not in ``changed`` (nor, if she is certified, in ``certified``), by
-        :func:`look_kernel.vessel_problems` on the fleet arrays: ``(order, a, b, a's track, row)``."""
-        import numpy as np
-
-        from comcore.planning import look_kernel  # (numba: imported on first use)
-        from comcore.planning.fleet_arrays import arrays_of
-
-        index = self.index
-        fleet = arrays_of(index)
-        ids, rank = fleet.ids, fleet.rank
-        skip = [w for w in changed if w in rank]
-        if v in certified:
-            skip.extend(w for w in certified if w in rank)
-        xs, ys, cs = tr.arrays()
-        partners, rows = look_kernel.vessel_problems(
-            fleet.kernel_args(), fleet.kernel_sizes(), index.stay, rank[v], xs, ys, cs, tr.end, 0, last,
-            np.fromiter(map(rank.__getitem__, skip), np.int64, len(skip)),
-        )  # fmt: skip
-        tracks = index.tracks
-        for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
-            wid = ids[w]
-            a, b = (v, wid) if v < wid else (wid, v)
+        ``tr`` with the vessels not in ``changed`` (nor, if she is certified, in ``certified``):
+        ``(order, a, b, a's track, row)``."""
+        skip = set(changed) | (certified if v in certified else set())
+        tracks = self.index.tracks
+        for (a, b), row in self._rows_of(v, tr, 0, last, skip):
             ta = tr if a == v else tracks[a]
             yield _row_order(a, b, ta, row), a, b, ta, row
 
@@ -263,6 +246,13 @@ class ProblemWatch:
 
     def _scan_compiled(self, v: str, first: int, last: int, keep: Set[str]) -> None:
         """:meth:`_scan` by :func:`look_kernel.vessel_problems` on the fleet arrays."""
+        for pair, row in self._rows_of(v, self.index.tracks[v], first, last, keep):
+            self._record(pair, row)
+
+    def _rows_of(self, v: str, tr: Track, first: int, last: int, skip: Set[str]) -> Iterator[tuple[Pair, list[int]]]:
+        """The pairs of ``v`` on track ``tr`` (hers in the index, or a trial) with a problem at steps
+        ``first..last`` (see :meth:`update`), but those with the vessels of ``skip``, and each one's
+        first problem as a row: :func:`look_kernel.vessel_problems` on the fleet arrays, one call."""
         import numpy as np
 
         from comcore.planning import look_kernel  # (numba: imported on first use)
@@ -270,14 +260,14 @@ class ProblemWatch:
 
         fleet = arrays_of(self.index)
         ids, rank = fleet.ids, fleet.rank
-        tr = self.index.tracks[v]
-        kept = np.fromiter(map(rank.__getitem__, keep), np.int64, len(keep))
+        skipped = [rank[w] for w in skip if w in rank]
         partners, rows = look_kernel.vessel_problems(
-            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last, kept
-        )
+            fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last,
+            np.array(skipped, np.int64),
+        )  # fmt: skip
         for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
-            self._record((v, wid) if v < wid else (wid, v), row)
+            yield ((v, wid) if v < wid else (wid, v)), row
 
     def _record(self, pair: Pair, problem: Problem | list[int]) -> None:
         """Enter ``pair``'s first problem: a :class:`Problem`, or a row of the compiled judgement
