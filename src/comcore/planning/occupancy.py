@@ -60,9 +60,8 @@ class FleetIndex:
         self.keep_tables = (not compiled.on()) if tables is None else tables
         self._ready = False  # the dictionaries exist and are up to date
         self._tabled: set[str] = set()  # vessels whose entries are in the tables
-        self._by_end: list[
-            tuple[int, str]
-        ] = []  # (-end, vessel) per plan entered, latest first; stale ones dropped when read
+        # (-end, vessel) per plan entered, the latest arrival first; stale ones dropped when read (t_static)
+        self._by_end: list[tuple[int, str]] = []
         self.mirror: Any = None  # the compiled loops' flat arrays of these plans (fleet_arrays.arrays_of)
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
@@ -131,10 +130,8 @@ class FleetIndex:
         visits = self.visits
         if path[-1] not in visits:
             self._keep_visits(path[-1])
-        last = len(path) - 1
-        for c in visits.keys() & path:
-            visits[c][vid] = last - path[::-1].index(c)
-        visits[path[-1]][vid] = _INF
+        for c in visits.keys() & path:  # (her goal among them)
+            visits[c][vid] = _last_visit(path, c)
 
     def _leave_visits(self, vid: str, path: Path) -> None:
         visits = self.visits
@@ -147,7 +144,7 @@ class FleetIndex:
         for vid in self._tabled:
             path = self.tracks[vid].path
             if cell in path:
-                d[vid] = _INF if path[-1] == cell else len(path) - 1 - path[::-1].index(cell)
+                d[vid] = _last_visit(path, cell)
 
     def remove(self, vid: str) -> None:
         self.version += 1
@@ -278,6 +275,11 @@ class FleetIndex:
         if cell not in self.visits:
             self._keep_visits(cell)
         return max((t for v, t in self.visits[cell].items() if v != exclude), default=-1)
+
+
+def _last_visit(path: Path, cell: Cell) -> float:
+    """The last step ``path`` is in ``cell`` (one of its cells): infinite on its last cell (moored there)."""
+    return _INF if path[-1] == cell else len(path) - 1 - path[::-1].index(cell)
 
 
 def _drop(table: dict, key: object, item: object) -> None:  # type: ignore[type-arg]
