@@ -103,3 +103,40 @@ def test_breaches_counted_along_a_plan_equal_the_searchs_own(seed, n, at_goal):
         assert path[0] == me.start and path[-1] == me.goal
         assert breaches == p._breaches(path, 0, course, eps)
         assert not [c for c in iter_conflicts({**others, me.id: path}, at_goal) if me.id in c.vessels]
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.integers(0, 10_000),
+    st.integers(3, 10),
+    st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]),
+    st.sampled_from(["soft", "safety", "phase-1"]),
+)
+def test_the_searchs_step_rule_counts_the_judges_breaches_along_any_plan(seed, n, at_goal, which):
+    """The search keeps an episode that is not judged, or is judged no more (the other vessel has
+    arrived), without its entry courses — so that states differing only in those are one. Along
+    any plan of hers, its count of breaches is still the judge's (``judge_plan``, her episodes)."""
+    sc = transit_scene(seed, width=8, height=8, vessels=n, at_goal=at_goal)
+    if len({v.goal for v in sc.vessels}) < len(sc.vessels):
+        return
+    paths = plan_all(sc.grid, sc.vessels)
+    me = sc.vessels[seed % n]
+    others = {v: p for v, p in paths.items() if v != me.id}
+    headings = {v.id: v.heading for v in sc.vessels}
+    p = SpaceTimePlanner(sc.grid, others, headings, at_goal, exclude=me.id)
+    if which == "phase-1":
+        path = paths[me.id]
+    else:
+        found = p.plan(me, (me.start,), strict=False, rules=which == "soft")
+        if found is None:
+            return
+        path = found[0]
+    if me.heading is None:
+        return  # (no course at the start: the search's count begins with her first move)
+    if [c for c in iter_conflicts({**others, me.id: path}, at_goal) if me.id in c.vessels]:
+        return  # (a phase-1 plan may share a cell: the judge sees one vessel there)
+    eps = p._episodes_along(Track((me.start,), me.heading, at_goal), 0)
+    # Pair by pair (the others' own conflicts would hide a vessel from the judge).
+    judged = [ep for w in others for ep in judge_plan(sc, {w: others[w], me.id: path})]
+    mine = [t for ep in judged for t, _, _ in ep.breaches if t > 0]
+    assert p._breaches(path, 0, int(me.heading), eps) == len(mine)

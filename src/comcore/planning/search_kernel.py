@@ -181,21 +181,21 @@ def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near
         under_way = 0 < end and t <= end
         o = top + j
         if i < n_eps and pool[e0 + i, 0] == k:
-            code, ha0, hb0 = pool[e0 + i, 1], pool[e0 + i, 2], pool[e0 + i, 3]
+            code = pool[e0 + i, 1]
+            if code == _NOT_JUDGED or not under_way:  # (see SpaceTimePlanner._step: judged no more)
+                pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, _NOT_JUDGED, 0, 0
+                continue
+            ha0, hb0 = pool[e0 + i, 2], pool[e0 + i, 3]
             pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, code, ha0, hb0
-            if code != _NOT_JUDGED and under_way:
-                breaches += violations(
-                    code, ha0, hb0, False, nx, ny, x, y, xs[k, t], ys[k, t], xs[k, t - 1], ys[k, t - 1]
-                )
+            breaches += violations(code, ha0, hb0, False, nx, ny, x, y, xs[k, t], ys[k, t], xs[k, t - 1], ys[k, t - 1])
             continue
         hk = courses[k, t if t < end else end]
-        if hk < 0:
-            pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, _NOT_JUDGED, h, 0
+        code = _CODE_OF_TURN[(hk - h) % 4] if under_way and hk >= 0 else _NOT_JUDGED
+        if code == _NOT_JUDGED:
+            pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, _NOT_JUDGED, 0, 0
             continue
-        code = _CODE_OF_TURN[(hk - h) % 4] if under_way else _NOT_JUDGED
         pool[o, 0], pool[o, 1], pool[o, 2], pool[o, 3] = k, code, h, hk
-        if code != _NOT_JUDGED:
-            breaches += violations(code, h, hk, True, nx, ny, 0, 0, xs[k, t], ys[k, t], 0, 0)
+        breaches += violations(code, h, hk, True, nx, ny, 0, 0, xs[k, t], ys[k, t], 0, 0)
     return m, breaches
 
 

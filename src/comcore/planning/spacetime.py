@@ -367,7 +367,13 @@ class SpaceTimePlanner:
         return not self.stay or self.index.last_visit(goal, self.exclude) < t
 
     def _step(self, eps: Episodes, cell: Cell, h: int, nxt: Cell, t: int) -> tuple[Episodes, int]:
-        """The episodes open after moving ``cell -> nxt`` on course ``h`` at step ``t``, and the breaches."""
+        """The episodes open after moving ``cell -> nxt`` on course ``h`` at step ``t``, and the breaches.
+
+        An episode that is not judged — entered on the same course, or with the other vessel not
+        under way — or that is judged no more (she has arrived: under way is lost for good, ``t``
+        only grows) can never breach again; it is kept as ``(k, NOT_JUDGED, 0, 0)``, its entry
+        courses dropped, so that two states differing only in those are one state of the search
+        (the same future: their moves, judgements and goals are the same)."""
         key = (nxt, t)
         memo = self._near_memo
         near = memo.get(key, False)
@@ -387,19 +393,23 @@ class SpaceTimePlanner:
             under_way = 0 < end and t <= end  # Track.under_way, inline (hot path)
             if i < n_eps and eps[i][0] == k:
                 e = eps[i]
+                if e[1] == NOT_JUDGED or not under_way:
+                    out.append((k, NOT_JUDGED, 0, 0))  # judged no more (under way is lost for good: t only grows)
+                    continue
                 out.append(e)
-                if e[1] != NOT_JUDGED and under_way:
-                    path = tr.path
-                    breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
+                path = tr.path
+                breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
                 continue
             hk = tr.courses[t if t < end else end]
-            if hk is None:
-                out.append((k, NOT_JUDGED, h, 0))
+            if hk is None or not under_way:
+                out.append((k, NOT_JUDGED, 0, 0))
                 continue
-            code = CODE_OF_TURN[(hk - h) % 4] if under_way else NOT_JUDGED  # entry_code, own vessel under way
+            code = CODE_OF_TURN[(hk - h) % 4]  # entry_code, own vessel under way
+            if code == NOT_JUDGED:
+                out.append((k, NOT_JUDGED, 0, 0))
+                continue
             out.append((k, code, h, int(hk)))
-            if code != NOT_JUDGED:
-                breaches += len(step_violations(code, h, int(hk), None, nxt, None, tr.path[t]))
+            breaches += len(step_violations(code, h, int(hk), None, nxt, None, tr.path[t]))
         return tuple(out), breaches
 
     def _episodes_along(self, own: Track, t_end: int) -> Episodes:
