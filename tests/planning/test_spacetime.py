@@ -1,13 +1,15 @@
 """The COLREGs-aware space-time planner on its own."""
 
+import random
+
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from comcore.model import AtGoal, Grid, Heading, Scenario, Vessel
 from comcore.planning.astar import plan_all
-from comcore.planning.close_quarters import judge_plan
+from comcore.planning.close_quarters import NOT_JUDGED, judge_plan
 from comcore.planning.conflicts import iter_conflicts
-from comcore.planning.spacetime import SpaceTimePlanner
+from comcore.planning.spacetime import SpaceTimePlanner, _dominates
 from comcore.planning.tracks import Track
 from comcore.traffic import transit_scene
 
@@ -140,3 +142,40 @@ def test_the_searchs_step_rule_counts_the_judges_breaches_along_any_plan(seed, n
     judged = [ep for w in others for ep in judge_plan(sc, {w: others[w], me.id: path})]
     mine = [t for ep in judged for t, _, _ in ep.breaches if t > 0]
     assert p._breaches(path, 0, int(me.heading), eps) == len(mine)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 10_000), st.integers(3, 10), st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]))
+def test_a_state_whose_episodes_bind_no_more_keeps_every_move_the_other_keeps(seed, n, at_goal):
+    """The search drops a state when one closed at the same cell, course and step has episodes
+    that bind no more (each not judged, or the same). Sound because that order is kept along
+    any moves: here a walk of hers, and at a step of it her episodes with some made not judged —
+    from there on the freer ones breach no more at any step and still bind no more."""
+    sc = transit_scene(seed, width=8, height=8, vessels=n, at_goal=at_goal)
+    me = sc.vessels[seed % n]
+    if me.heading is None:
+        return
+    others = {v: p for v, p in plan_all(sc.grid, sc.vessels).items() if v != me.id}
+    p = SpaceTimePlanner(sc.grid, others, {v.id: v.heading for v in sc.vessels}, at_goal, exclude=me.id)
+    rng = random.Random(seed)
+    cell, course = me.start, int(me.heading)
+    eps = p._episodes_along(Track((me.start,), me.heading, at_goal), 0)
+    freer, split = None, rng.randrange(1, 12)
+    for t in range(1, 25):
+        moves = [(course + turn) % 4 for turn in (0, 1, 3)] + [None]  # ahead, starboard, port, hold
+        h = rng.choice(moves)
+        nxt = cell if h is None else (cell[0] + (0, 1, 0, -1)[h], cell[1] + (1, 0, -1, 0)[h])
+        if not sc.grid.is_water(nxt):
+            h, nxt = None, cell
+        course = course if h is None else h
+        eps, breaches = p._step(eps, cell, course, nxt, t)
+        if freer is not None:
+            freer, fewer = p._step(freer, cell, course, nxt, t)
+            assert fewer <= breaches
+            assert _dominates(freer, eps)
+        cell = nxt
+        if t == split:
+            freer = tuple((e[0], NOT_JUDGED, 0, 0) if rng.random() < 0.5 else e for e in eps)
+            assert _dominates(freer, eps) and _dominates(eps, eps)
+            if freer != eps:
+                assert not _dominates(eps, freer)  # (a judged episode binds more than none)

@@ -9,8 +9,9 @@ judging of strict moves, the same resuming of the old plan, the same budget coun
 same expansions — so the plans are identical, which ``tests/planning/test_search_kernel.py``
 holds on random traffic against the Python loop. Python reads the fleet from
 :class:`~comcore.planning.fleet_arrays.FleetArrays`; episodes are 4 integers (the other
-vessel's rank, the code, the two entry courses) in a pool, and the closed set hashes them
-and compares them in full (no collision can merge two states).
+vessel's rank, the code, the two entry courses) in a pool, and the closed set keeps, for each
+(cell, course, step), the chain of the nodes closed there, whose episodes a new one is
+compared with (:func:`_dominates`).
 
 The close-quarters step rule here is :func:`~comcore.planning.close_quarters.step_violations`,
 counted; the same tests hold the two equal on every case of the small grid.
@@ -258,11 +259,14 @@ def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_aft
 
 
 @njit(cache=True)
-def _same_state(pool, nodes, m, x, y, h, tf, e0, n_key):  # type: ignore[no-untyped-def]
-    if nodes[m, 0] != x or nodes[m, 1] != y or nodes[m, 2] != h or nodes[m, 8] != tf or nodes[m, 9] != n_key:
+def _dominates(pool, nodes, m, e0, n_key):  # type: ignore[no-untyped-def]
+    """spacetime._dominates: whether node ``m``'s open episodes bind no more than ``pool[e0 : e0 + n_key]``."""
+    if nodes[m, 9] != n_key:
         return False
     m0 = nodes[m, 6]
     for i in range(n_key):
+        if pool[m0 + i, 1] == _NOT_JUDGED and pool[m0 + i, 0] == pool[e0 + i, 0]:
+            continue
         for c in range(4):
             if pool[m0 + i, c] != pool[e0 + i, c]:
                 return False
@@ -274,7 +278,9 @@ def _slot(table, key):  # type: ignore[no-untyped-def]
     """The row of ``key`` in an open-addressing table of ``(key, value)`` rows (value -1: a free row), or
     the free row where it would go. The table's length is a power of two, never more than half full."""
     mask = table.shape[0] - 1
-    i = (key ^ (key >> 13) ^ (key >> 29) ^ (key >> 47)) & mask  # (shifts and xors: no multiplication to overflow)
+    # Fibonacci hashing: the keys are dense (neighbouring cells and steps), which linear probing would
+    # crowd into runs; the product's high bits spread them (unsigned, so that it wraps).
+    i = np.int64((np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)) >> np.uint64(32)) & mask
     while table[i, 1] >= 0 and table[i, 0] != key:
         i = (i + 1) & mask
     return i
@@ -351,7 +357,7 @@ def search(  # type: ignore[no-untyped-def]
     heap_g = np.empty(1024, np.int64)
     heap_n = np.empty(1024, np.int64)
     heap_f[0], heap_g[0], heap_n[0] = t0 + weight * h0, -t0, 0
-    closed = np.full((1024, 2), -1, np.int64)  # the closed set: state hash -> the last node closed with it
+    closed = np.full((1024, 2), -1, np.int64)  # the closed set: (cell, course, step) -> the last node closed there
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
     rows = 8
     while rows < 2 * fx.shape[0]:
@@ -435,17 +441,14 @@ def _expand(  # type: ignore[no-untyped-def]
         e0, n_eps = nodes[n, 6], nodes[n, 7]
         tf = t if t < t_static else t_static
         n_key = n_eps if t < t_static else 0
-        hsh = ((x * 1_000_003 + y) * 8 + h) * 1_000_033 + tf
-        for i in range(n_key):
-            for c in range(4):
-                hsh = (hsh & 0xFFFFFFFF) * 1_000_037 + (hsh >> 32) + pool[e0 + i, c]  # (< 2**63: no overflow)
+        skey = ((tf * height + y) * width + x) * 8 + h  # (cell, course, step): one key for each
         nodes[n, 8], nodes[n, 9] = tf, n_key
-        row = _slot(closed, hsh)
+        row = _slot(closed, skey)
         m = closed[row, 1]
         first_m = m
         dup = False
-        while m >= 0:
-            if _same_state(pool, nodes, m, x, y, h, tf, e0, n_key):
+        while m >= 0:  # the states closed with this key: one that binds no more makes this one redundant
+            if _dominates(pool, nodes, m, e0, n_key):
                 dup = True
                 break
             m = chain[m]
@@ -454,7 +457,7 @@ def _expand(  # type: ignore[no-untyped-def]
         chain[n] = first_m
         if first_m < 0:
             n_closed += 1
-        closed[row, 0], closed[row, 1] = hsh, n
+        closed[row, 0], closed[row, 1] = skey, n
         expansions += 1
         for o in range(5):
             if h == _FREE:

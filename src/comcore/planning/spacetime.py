@@ -30,6 +30,19 @@ steps added 19.0 % → 20.8 % of the phase-1 steps (resuming plans included), co
 Termination and completeness: once every other vessel has arrived or left (step
 ``T_s``), the world no longer changes, so time is folded into ``min(t, T_s)`` and
 the state space is finite. ``max_expansions`` bounds the work further.
+
+**Redundant states.** At one cell and step the vessels in range are the same whatever the way
+there, so two states with the same cell, course and step differ only in how their open
+episodes are judged. An episode that is not judged, or judged no more (the other vessel has
+arrived), can never breach again and is kept without its entry courses (:meth:`_step`), so
+that such states are one. And a state is not expanded when one closed at the same cell,
+course and step has episodes that bind no more — each not judged, or the same
+(:func:`_dominates`): every move the later state could make, the earlier one can make too,
+with no more breaches, from a cost no higher (it was taken first, with the same heuristic).
+So dropping it loses no plan; it can change which of two plans is found only where its moves
+would have spent a tail check (:data:`TAIL_CHECKS`) or the budget first — on none of the
+frozen, bench or transit-suite scenes (docs/bench.md). 100 on 32 × 32 under ``stay``: 26 838
+→ 20 923 expansions.
 """
 
 from __future__ import annotations
@@ -160,7 +173,7 @@ class SpaceTimePlanner:
         h0 = max(_manhattan(prefix[-1], goal), t_min - t0)
         w = WEIGHT
         heap = [(t0 + w * h0, -t0, 0)]
-        closed: set[tuple[Cell, int, int, Episodes]] = set()
+        closed: dict[tuple[Cell, int, int], list[Episodes]] = {}
         index, me = self.index, self.exclude
         index.ensure_tables()
         water_around = _WATER.setdefault(index, {})
@@ -181,11 +194,15 @@ class SpaceTimePlanner:
                 if breaches:
                     continue
                 eps_of[n] = eps
-            key = (cell, h, min(t, self.t_static), eps if t < self.t_static else ())
-            seen = len(closed)
-            closed.add(key)  # one hash of the key, not two (it holds the episodes: nested tuples)
-            if len(closed) == seen:
-                continue
+            key = (cell, h, min(t, self.t_static))
+            e_key = eps if t < self.t_static else ()
+            group = closed.get(key)
+            if group is None:
+                closed[key] = [e_key]
+            else:
+                if any(_dominates(d, e_key) for d in group):
+                    continue
+                group.append(e_key)
             expansions += 1
             # The index's tables, looked up inline (this loop is the planner's hot path).
             occ_next = occ_tables[t + 1 if t + 1 < horizon else horizon]
@@ -447,6 +464,17 @@ def _water_around(grid: Grid, cell: Cell) -> tuple[Cell | None, ...]:
         c = (x + dx, y + dy)
         out.append(c if grid.is_water(c) else None)
     return tuple(out)
+
+
+def _dominates(d: Episodes, e: Episodes) -> bool:
+    """Whether open episodes ``d`` bind no more than ``e``: the same vessels in range (they are, at one
+    cell and step), each of ``d``'s episodes not judged or as ``e``'s."""
+    if len(d) != len(e):
+        return False
+    for a, b in zip(d, e, strict=True):
+        if a != b and (a[1] != NOT_JUDGED or a[0] != b[0]):
+            return False
+    return True
 
 
 def _manhattan(a: Cell, b: Cell) -> int:
