@@ -114,9 +114,7 @@ class FleetArrays:
         if index.horizon > self.horizon:
             old, self.horizon = self.horizon, index.horizon
             if self.stay:  # the moored vessels' entries for the new steps (a changed one's are taken out below)
-                for r in range(len(self.ids)):
-                    if self.ends[r] >= 0:
-                        _link_steps(self.kernel_args(), self.kernel_sizes(), r, old + 1, self.horizon, True)
+                _link_moored(self.kernel_args(), self.kernel_sizes(), old + 1, self.horizon)
         # Each changed vessel out and in again, in one compiled call.
         args, sizes = self.kernel_args(), self.kernel_sizes()
         box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
@@ -193,15 +191,40 @@ def _take_out(fleet, sizes, r, stay):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
+def _link_moored(fleet, sizes, first, last):  # type: ignore[no-untyped-def]
+    """Every entered vessel's entries for steps ``first..last`` (under ``stay``: the horizon grew)."""
+    ends = fleet[3]
+    for r in range(ends.shape[0]):
+        if ends[r] >= 0:
+            _link_steps(fleet, sizes, r, first, last, True)
+
+
+@njit(cache=True)
 def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
-    """Vessel ``r``'s entries taken out and the plan ``xs, ys, courses`` entered as hers — if its cells
-    lie in the box ``x0 <= x < x1``, ``y0 <= y < y1``; else nothing is changed and the answer is ``False``."""
+    """The plan ``xs, ys, courses`` entered as vessel ``r``'s in place of hers — if its cells lie in the
+    box ``x0 <= x < x1``, ``y0 <= y < y1``; else nothing is changed and the answer is ``False``.
+
+    Only the entries from the first step where the two plans' cells differ are taken out and
+    entered again (an entry at step ``t`` is the cell at ``min(t, end)``: before that step they
+    are the same); a replan keeps a prefix."""
     for i in range(xs.shape[0]):
         if xs[i] < x0 or xs[i] >= x1 or ys[i] < y0 or ys[i] >= y1:
             return False
-    _take_out(fleet, sizes, r, stay)
-    offsets, ranks = np.array([0, xs.shape[0]], np.int64), np.array([r], np.int64)
-    _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay)
+    fxs, fys, fcourses, ends, _, _ = fleet
+    horizon = sizes[3]
+    old_end, new_end = ends[r], xs.shape[0] - 1
+    d = 0
+    if old_end >= 0:
+        common = min(old_end, new_end)
+        while d <= common and fxs[r, d] == xs[d] and fys[r, d] == ys[d]:
+            d += 1
+        if d > common and old_end == new_end:
+            d = horizon + 1  # the same cells at every step: no entry changes
+        _link_steps(fleet, sizes, r, d, horizon if stay else min(old_end, horizon), False)
+    for i in range(new_end + 1):
+        fxs[r, i], fys[r, i], fcourses[r, i] = xs[i], ys[i], courses[i]
+    ends[r] = new_end
+    _link_steps(fleet, sizes, r, d, horizon if stay else min(new_end, horizon), True)
     return True
 
 
