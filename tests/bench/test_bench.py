@@ -140,3 +140,27 @@ def test_a_failed_run_is_not_repeated_nor_kept(monkeypatch):
     results = iter([None, "plan", "plan"])
     took, out = timing.best_of(lambda: next(results), ok=lambda r: r is not None)
     assert out is None  # the first run failed: reported as it is, not retried into a success
+
+
+def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(monkeypatch):
+    """The machine's speed drifts: a ratio of two solvers is read off rounds timed in turn."""
+    calls = []
+    times = {"comcore": [0.3, 0.1, 0.2, 0.4], "lacam": [2.0, 1.5, 3.0], "pibt": [9.0], "cbs": [None]}
+
+    def fake(target, args, limit):
+        name = "comcore" if target is bench_run._ours else args[0]
+        k = sum(1 for c in calls if c == name)
+        calls.append(name)
+        t = times[name][k]
+        return {"solved": t is not None, "total_s": t, "round": k}
+
+    monkeypatch.setattr(bench_run, "_in_child", fake)
+    inst = bench_run.Instance("peers", "random-8-n4", bench_run._random_stay(1, 8, 4), 4, 8, 0.0, peers=True)
+    best = bench_run._in_turns(inst, ("comcore", "lacam", "pibt", "cbs"), 60)
+    assert calls[:4] == ["comcore", "lacam", "pibt", "cbs"] and calls[4:6] == ["comcore", "lacam"]
+    assert calls.count("pibt") == 1  # over ROUND_AGAIN_S: not timed again
+    assert calls.count("cbs") == 1  # failed: not run again
+    assert best["comcore"]["total_s"] == 0.1 and best["lacam"]["total_s"] == 1.5
+    assert not best["cbs"]["solved"] and list(best) == ["comcore", "lacam", "pibt", "cbs"]
+    one = bench_run._in_turns(inst, ("comcore",), 60)  # no peers: one round
+    assert one["comcore"]["round"] == 3

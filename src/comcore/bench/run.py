@@ -22,6 +22,10 @@ while that fits in 15 s. The first run in a fresh process is cold, and on this s
 machine one timing is off by ±20 %. ``bench.md`` opens with the
 issue's targets, each worked out from the rows of the same run.
 
+On a peers instance comcore and each peer are timed in turn, :data:`PEER_ROUNDS` rounds, each
+one's best round kept, so that a drift of the machine's speed over minutes does not enter their
+ratio.
+
 Each run happens in a forked child (so a slow instance is stopped at the time limit and
 memory is measured in isolation): the wall time of ``solve``, its phase-1 and phase-2
 times, and the peak of Python allocations (tracemalloc, in a second, traced run when
@@ -266,20 +270,44 @@ def run_bench(
             "side": inst.side,
             "land": inst.land,
         }
-        result = _in_child(_ours, (inst,), time_limit)
-        rows.append({**base, "solver": "comcore", **result})
-        echo(_line(rows[-1]))
-        if inst.peers:
-            for name in peer_names:
-                if name in ("cbs", "wcbs") and inst.vessels > 50:
-                    rows.append({**base, "solver": name, "solved": False, "note": "not run: CBS beyond 50 agents"})
-                    continue
-                rows.append({**base, "solver": name, **_in_child(_peer, (name, inst, time_limit), time_limit)})
-                echo(_line(rows[-1]))
+        solvers = ("comcore", *peer_names) if inst.peers else ("comcore",)
+        for name, result in _in_turns(inst, solvers, time_limit).items():
+            rows.append({**base, "solver": name, **result})
+            echo(_line(rows[-1]))
     _write(out, rows)
     for target, measured, verdict in targets(rows):
         echo(f"target: {target}: {measured} ({verdict})")
     return rows
+
+
+#: On a peers instance comcore and each peer are timed in turn, this many rounds, and each one's best
+#: round kept: this machine's speed drifts over minutes (pymapf lacam on 100 agents: 0.66 s in one
+#: hour, 1.08 s in one bench run of the next, where comcore's solve had been timed a minute
+#: before), and a ratio of two solvers timed minutes apart would carry the drift.
+PEER_ROUNDS = 3
+#: A solver whose best so far is longer than this is not timed again (CBS near its limit).
+ROUND_AGAIN_S = 5.0
+
+
+def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[str, dict[str, Any]]:
+    """Each of ``solvers`` on ``inst`` in a child, in turn, :data:`PEER_ROUNDS` rounds when there are
+    peers; each one's best round (a failed or slow one is not run again)."""
+    best: dict[str, dict[str, Any]] = {}
+    for _ in range(PEER_ROUNDS if len(solvers) > 1 else 1):
+        for name in solvers:
+            if name in ("cbs", "wcbs") and inst.vessels > 50:
+                best[name] = {"solved": False, "note": "not run: CBS beyond 50 agents"}
+                continue
+            kept = best.get(name)
+            if kept is not None and not (kept.get("solved") and kept["total_s"] < ROUND_AGAIN_S):
+                continue
+            if name == "comcore":
+                result = _in_child(_ours, (inst,), limit)
+            else:
+                result = _in_child(_peer, (name, inst, limit), limit)
+            if kept is None or (result.get("solved") and result["total_s"] < kept["total_s"]):
+                best[name] = result
+    return best
 
 
 def _line(r: dict[str, Any]) -> str:
