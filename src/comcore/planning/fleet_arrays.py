@@ -170,23 +170,34 @@ def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ig
     """Enter plan ``k`` (cells ``offsets[k]:offsets[k + 1]`` of ``xs, ys, courses``) as vessel
     ``ranks[k]``, in order: its cells, courses and last step, then its entries up to the horizon
     (under ``leave``, up to its last step)."""
-    fxs, fys, fcourses, ends, _, _ = fleet
-    horizon = sizes[3]
     for k in range(ranks.shape[0]):
-        r, lo = ranks[k], offsets[k]
-        end = offsets[k + 1] - lo - 1
-        for i in range(end + 1):
-            fxs[r, i], fys[r, i], fcourses[r, i] = xs[lo + i], ys[lo + i], courses[lo + i]
-        ends[r] = end
-        _link_steps(fleet, sizes, r, 0, horizon if stay else min(end, horizon), True)
+        _enter_row(fleet, sizes, ranks[k], xs, ys, courses, offsets[k], offsets[k + 1], 0, stay)
+
+
+@njit(cache=True, inline="always")
+def _last_entry(end, horizon, stay):  # type: ignore[no-untyped-def]
+    """The last step with an entry of a plan ending at ``end``: the horizon (moored) or her end."""
+    return horizon if stay else min(end, horizon)
+
+
+@njit(cache=True)
+def _enter_row(fleet, sizes, r, xs, ys, courses, lo, hi, first, stay):  # type: ignore[no-untyped-def]
+    """Cells ``lo:hi`` of ``xs, ys, courses`` made vessel ``r``'s row and last step, and her entries
+    linked from step ``first`` on (those before it are in the lists already)."""
+    fxs, fys, fcourses, ends, _, _ = fleet
+    end = hi - lo - 1
+    for i in range(end + 1):
+        fxs[r, i], fys[r, i], fcourses[r, i] = xs[lo + i], ys[lo + i], courses[lo + i]
+    ends[r] = end
+    _link_steps(fleet, sizes, r, first, _last_entry(end, sizes[3], stay), True)
 
 
 @njit(cache=True)
 def _take_out(fleet, sizes, r, stay):  # type: ignore[no-untyped-def]
     """Vessel ``r``'s entries taken out, if she has any."""
-    ends, horizon = fleet[3], sizes[3]
+    ends = fleet[3]
     if ends[r] >= 0:
-        _link_steps(fleet, sizes, r, 0, horizon if stay else min(ends[r], horizon), False)
+        _link_steps(fleet, sizes, r, 0, _last_entry(ends[r], sizes[3], stay), False)
         ends[r] = -1
 
 
@@ -210,7 +221,7 @@ def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: i
     for i in range(xs.shape[0]):
         if xs[i] < x0 or xs[i] >= x1 or ys[i] < y0 or ys[i] >= y1:
             return False
-    fxs, fys, fcourses, ends, _, _ = fleet
+    fxs, fys, ends = fleet[0], fleet[1], fleet[3]
     horizon = sizes[3]
     old_end, new_end = ends[r], xs.shape[0] - 1
     d = 0
@@ -220,11 +231,8 @@ def _reenter(fleet, sizes, r, xs, ys, courses, stay, x0, y0, x1, y1):  # type: i
             d += 1
         if d > common and old_end == new_end:
             d = horizon + 1  # the same cells at every step: no entry changes
-        _link_steps(fleet, sizes, r, d, horizon if stay else min(old_end, horizon), False)
-    for i in range(new_end + 1):
-        fxs[r, i], fys[r, i], fcourses[r, i] = xs[i], ys[i], courses[i]
-    ends[r] = new_end
-    _link_steps(fleet, sizes, r, d, horizon if stay else min(new_end, horizon), True)
+        _link_steps(fleet, sizes, r, d, _last_entry(old_end, horizon, stay), False)
+    _enter_row(fleet, sizes, r, xs, ys, courses, 0, xs.shape[0], d, stay)
     return True
 
 

@@ -261,7 +261,7 @@ def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_aft
 @njit(cache=True)
 def _dominates(pool, nodes, m, e0, n_key):  # type: ignore[no-untyped-def]
     """spacetime._dominates: whether node ``m``'s open episodes bind no more than ``pool[e0 : e0 + n_key]``."""
-    if nodes[m, 9] != n_key:
+    if nodes[m, 8] != n_key:
         return False
     m0 = nodes[m, 6]
     for i in range(n_key):
@@ -340,8 +340,8 @@ def search(  # type: ignore[no-untyped-def]
     sx, sy, course0, t0 = start
     tx, ty = goal
     fleet_size = fleet[3].shape[0]
-    # nodes: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet), key step, key count
-    nodes = np.empty((1024, 10), np.int64)
+    # nodes: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet), episodes in the key
+    nodes = np.empty((1024, 9), np.int64)
     chain = np.empty(1024, np.int64)  # the node closed before with the same hash (-1: none)
     n_start = start_eps.shape[0]
     pool = np.empty((max(1024, 2 * n_start + 6 * fleet_size), 4), np.int32)
@@ -442,7 +442,7 @@ def _expand(  # type: ignore[no-untyped-def]
         tf = t if t < t_static else t_static
         n_key = n_eps if t < t_static else 0
         skey = ((tf * height + y) * width + x) * 8 + h  # (cell, course, step): one key for each
-        nodes[n, 8], nodes[n, 9] = tf, n_key
+        nodes[n, 8] = n_key
         row = _slot(closed, skey)
         m = closed[row, 1]
         first_m = m

@@ -418,10 +418,8 @@ class SpaceTimePlanner:
                 breaches += len(step_violations(e[1], e[2], e[3], cell, nxt, path[t - 1], path[t]))
                 continue
             hk = tr.courses[t if t < end else end]
-            if hk is None or not under_way:
-                out.append((k, NOT_JUDGED, 0, 0))
-                continue
-            code = CODE_OF_TURN[(hk - h) % 4]  # entry_code, own vessel under way
+            # entry_code, own vessel under way
+            code = CODE_OF_TURN[(hk - h) % 4] if hk is not None and under_way else NOT_JUDGED
             if code == NOT_JUDGED:
                 out.append((k, NOT_JUDGED, 0, 0))
                 continue
