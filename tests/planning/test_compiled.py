@@ -345,6 +345,25 @@ def test_a_long_search_grows_its_arrays_and_finds_the_same_plan_compiled():
     assert most > 600  # (> 512 states closed, > 1 024 nodes: else the arrays never grew and this tests nothing)
 
 
+@pytest.mark.parametrize("mode", ["strict", "soft", "safety"])
+def test_a_search_for_a_goal_moored_on_for_good_is_the_same_compiled(mode):
+    """Under ``stay``, a goal another vessel moors on is never free: every node's ``f`` is infinite and
+    the order is the deeper first, then the order of creation (the kernel's buckets: one, by ``-g``).
+    No plan within the budget, the same expansions spent."""
+    grid = Grid(9, 9)
+    a = Vessel("a", (0, 4), (6, 4), Heading.E)
+    b = Vessel("b", (8, 0), (6, 4), Heading.N)
+    headings = {"a": a.heading, "b": b.heading}
+    paths = {"a": ((0, 4), (1, 4)), "b": ((8, 0), (8, 1), (8, 2), (8, 3), (8, 4), (7, 4), (6, 4))}
+    index = FleetIndex(AtGoal.STAY, headings, paths)
+    kw = {"strict": mode == "strict", "rules": mode != "safety", "budget": 400}
+    planner = functools.partial(spacetime.SpaceTimePlanner, grid, index, headings, AtGoal.STAY, exclude="a")
+    with path_arrays.kept():
+        python, fast = _both(planner, a, ((0, 4),), **kw)
+    assert fast == python
+    assert python[0] is None and python[1] == 400
+
+
 @settings(max_examples=300, deadline=None)
 @given(st.integers(0, 10_000), st.integers(2, 30), st.integers(2, 30), st.sampled_from([0.0, 0.2, 0.4]))
 def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):

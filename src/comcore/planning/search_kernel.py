@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from comcore.planning.array_heap import grown, grown_rows, sift_down, sift_up
+from comcore.planning.array_heap import grown, grown_rows
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
@@ -299,7 +299,73 @@ def _rehashed(table):  # type: ignore[no-untyped-def]
 
 # The search's counters between runs of its loop (`_expand`), kept in one array.
 _SIZE, _COUNT, _TOP, _EXPANSIONS, _CHECKS, _BLOCKED_TO, _CLOSED = 0, 1, 2, 3, 4, 5, 6
+_CURSOR, _LAST_BUCKET, _FREE_RUN, _RUNS = 7, 8, 9, 10
 _NEED_ROOM = -1
+# The nodes' columns: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet),
+# episodes in the key, the next node in its run of the open list (-1: the last).
+_NODE_COLUMNS, _NEXT = 10, 9
+
+
+@njit(cache=True, inline="always")
+def _push(buckets, runs, nodes, state, b, sub, c):  # type: ignore[no-untyped-def]
+    """Node ``c`` into the open list with the key ``(b, sub)``, after the nodes of the same key.
+
+    The open list is a bucket queue: ``buckets[b]`` (``b``: twice ``f``, less the search's lowest)
+    is the first of the bucket's runs, in ``sub`` order (``runs`` rows: sub, first node, last
+    node, next run), each run the bucket's nodes of one ``sub``, first in first out through the
+    nodes' ``_NEXT`` column. The buckets after ``state[_LAST_BUCKET]`` are not cleared yet."""
+    last = state[_LAST_BUCKET]
+    if b > last:
+        for q in range(last + 1, b + 1):
+            buckets[q] = -1
+        state[_LAST_BUCKET] = b
+    if b < state[_CURSOR]:
+        state[_CURSOR] = b
+    nodes[c, _NEXT] = -1
+    prev, s = -1, buckets[b]
+    while s >= 0 and runs[s, 0] < sub:
+        prev, s = s, runs[s, 3]
+    if s >= 0 and runs[s, 0] == sub:
+        nodes[runs[s, 2], _NEXT] = c
+        runs[s, 2] = c
+    else:
+        r = state[_FREE_RUN]
+        if r >= 0:
+            state[_FREE_RUN] = runs[r, 3]
+        else:
+            r = state[_RUNS]
+            state[_RUNS] = r + 1
+        runs[r, 0], runs[r, 1], runs[r, 2], runs[r, 3] = sub, c, c, s
+        if prev < 0:
+            buckets[b] = r
+        else:
+            runs[prev, 3] = r
+
+
+@njit(cache=True, inline="always")
+def _pop(buckets, runs, nodes, state):  # type: ignore[no-untyped-def]
+    """The first node of the open list (not empty), taken out."""
+    b = state[_CURSOR]
+    while buckets[b] < 0:  # (a bucket up to the last one is not empty)
+        b += 1
+    state[_CURSOR] = b
+    s = buckets[b]
+    n = runs[s, 1]
+    if n == runs[s, 2]:  # the run's last node: the run goes
+        buckets[b] = runs[s, 3]
+        runs[s, 3] = state[_FREE_RUN]
+        state[_FREE_RUN] = s
+    else:
+        runs[s, 1] = nodes[n, _NEXT]
+    return n
+
+
+@njit(cache=True)
+def _grown_buckets(buckets, last, need):  # type: ignore[no-untyped-def]
+    """Room for at least ``need`` buckets, the first ``last + 1`` kept."""
+    out = np.empty(max(2 * buckets.shape[0], need), np.int64)
+    out[: last + 1] = buckets[: last + 1]
+    return out
 
 
 @njit(cache=True)
@@ -322,14 +388,25 @@ def search(  # type: ignore[no-untyped-def]
     limit,
     tail_checks,
     penalty,
-    weight,
+    weight2,
 ):
     """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
 
     Returns ``(found, cells, k, penalty, more, expansions)``: ``found`` 0 (no plan within
     ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
     ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
-    ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it).
+    ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it; infinite:
+    never). ``weight2`` is twice the heuristic's weight, an integer (``WEIGHT`` is 1.5).
+
+    The open list is in the Python search's order, ``(f, -g, node)`` with ``f = g + WEIGHT × h``,
+    kept as a bucket queue (:func:`_push`, :func:`_pop`) rather than a heap: ``2f`` is an integer
+    (``2g + weight2 × h``), and for one ``f`` a deeper node has a smaller ``h``, so the key
+    ``(2f, h)`` then the order of creation is the same order. A bucket per ``2f`` from the lowest
+    any node of the search can have (``2 × (t0 + the start's distance)``: ``g`` grows by at least
+    one a step, ``h`` falls by at most one), its runs of one ``h`` in ``h`` order — a few per
+    bucket — each first in first out. (The heap's sifting was a fifth of the search's time.)
+    When the goal is taken only after a visit that never ends, every ``f`` is infinite and the
+    order is ``(-g, node)``: one bucket, runs by ``-g``.
 
     The loop itself is :func:`_expand`; this makes its arrays and grows them between its runs
     (it stops before an expansion that might not have the room). No array is reassigned inside
@@ -340,8 +417,7 @@ def search(  # type: ignore[no-untyped-def]
     sx, sy, course0, t0 = start
     tx, ty = goal
     fleet_size = fleet[3].shape[0]
-    # nodes: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet), episodes in the key
-    nodes = np.empty((1024, 9), np.int64)
+    nodes = np.empty((1024, _NODE_COLUMNS), np.int64)
     chain = np.empty(1024, np.int64)  # the node closed before with the same hash (-1: none)
     n_start = start_eps.shape[0]
     pool = np.empty((max(1024, 2 * n_start + 6 * fleet_size), 4), np.int32)
@@ -349,14 +425,16 @@ def search(  # type: ignore[no-untyped-def]
     near = np.empty(max(1, fleet_size), np.int32)
     nodes[0, 0], nodes[0, 1], nodes[0, 2], nodes[0, 3], nodes[0, 4], nodes[0, 5] = sx, sy, course0, t0, 0, -1
     nodes[0, 6], nodes[0, 7] = 0, n_start
-    t_min = last_visit + 1.0 if stay else 0.0
-    h0 = float(abs(sx - tx) + abs(sy - ty))
-    if t_min - t0 > h0:
-        h0 = t_min - t0
-    heap_f = np.empty(1024, np.float64)  # the open list: a binary heap on (f, -g, node), in arrays
-    heap_g = np.empty(1024, np.int64)
-    heap_n = np.empty(1024, np.int64)
-    heap_f[0], heap_g[0], heap_n[0] = t0 + weight * h0, -t0, 0
+    endless = stay and last_visit == np.inf  # the goal is never free: every f infinite
+    t_min = int(last_visit) + 1 if stay and not endless else 0
+    d0 = abs(sx - tx) + abs(sy - ty)
+    h0 = max(d0, t_min - t0)
+    low = 2 * (t0 + d0)  # the lowest 2f of any node (see above)
+    # The most 2f grows in an expansion: a step, a step away, and (soft) the penalties of a step's breaches.
+    rise = 2 + weight2 + (6 * penalty * fleet_size if rules and not strict else 0)
+    b0, sub0 = (0, -t0) if endless else (2 * t0 + weight2 * h0 - low, h0)
+    buckets = np.empty(2 * (b0 + rise + 1), np.int64)
+    runs = np.empty((64, 4), np.int64)  # (small: a handful live in a bucket; grown when short)
     closed = np.full((1024, 2), -1, np.int64)  # the closed set: (cell, course, step) -> the last node closed there
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
     rows = 8
@@ -371,21 +449,27 @@ def search(  # type: ignore[no-untyped-def]
         resume_next[k] = resume_at[i, 1]
         resume_at[i, 0], resume_at[i, 1] = key, k
         n_resume += 1
-    state = np.zeros(7, np.int64)
-    state[_SIZE], state[_COUNT], state[_TOP] = 1, 1, n_start
+    state = np.zeros(11, np.int64)
+    state[_COUNT], state[_TOP] = 1, n_start
+    state[_CURSOR], state[_LAST_BUCKET], state[_FREE_RUN], state[_RUNS] = b0, -1, -1, 0
+    _push(buckets, runs, nodes, state, b0, sub0, 0)
+    state[_SIZE] = 1
     state[_CHECKS] = tail_checks if n_resume > 0 and rules else 0
     state[_BLOCKED_TO] = after
     while True:
         found, c, best, npen, more = _expand(
-            fleet, sizes, water, stay, me, t_static, tx, ty, t_min, last_visit, strict, rules, fx, fy, limit,
-            penalty, weight, nodes, chain, pool, near, heap_f, heap_g, heap_n, closed, resume_at, resume_next, state,
+            fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
+            fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next,
+            state,
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
         if state[_COUNT] + 5 > nodes.shape[0]:
             nodes, chain = grown_rows(nodes, state[_COUNT], 0), grown(chain)
-        if state[_SIZE] + 5 > heap_f.shape[0]:
-            heap_f, heap_g, heap_n = grown(heap_f), grown(heap_g), grown(heap_n)
+        if state[_RUNS] + 5 > runs.shape[0]:
+            runs = grown_rows(runs, state[_RUNS], 0)
+        if state[_LAST_BUCKET] + rise + 1 > buckets.shape[0]:
+            buckets = _grown_buckets(buckets, state[_LAST_BUCKET], state[_LAST_BUCKET] + rise + 1)
         if state[_TOP] + 6 * fleet_size > pool.shape[0]:
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
@@ -397,8 +481,8 @@ def search(  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def _expand(  # type: ignore[no-untyped-def]
-    fleet, sizes, water, stay, me, t_static, tx, ty, t_min, last_visit, strict, rules, fx, fy, limit,
-    penalty, weight, nodes, chain, pool, near, heap_f, heap_g, heap_n, closed, resume_at, resume_next, state,
+    fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules, fx, fy,
+    limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next, state,
 ):  # fmt: skip
     """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
@@ -408,7 +492,7 @@ def _expand(  # type: ignore[no-untyped-def]
     fleet = (borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head))
     water, fx, fy, near, pool = borrowed(water), borrowed(fx), borrowed(fy), borrowed(near), borrowed(pool)
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
-    heap_f, heap_g, heap_n = borrowed(heap_f), borrowed(heap_g), borrowed(heap_n)
+    buckets, runs = borrowed(buckets), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
@@ -418,16 +502,15 @@ def _expand(  # type: ignore[no-untyped-def]
     while size > 0 and expansions < limit:
         if (
             count + 5 > nodes.shape[0]
-            or size + 5 > heap_f.shape[0]
+            or state[_RUNS] + 5 > runs.shape[0]
+            or state[_LAST_BUCKET] + rise + 1 > buckets.shape[0]
             or top + 6 * fleet_size > pool.shape[0]
             or 2 * (n_closed + 1) > closed.shape[0]
         ):
             found = _NEED_ROOM
             break
-        n = heap_n[0]
+        n = _pop(buckets, runs, nodes, state)
         size -= 1
-        if size > 0:
-            sift_down(heap_f, heap_g, heap_n, size, heap_f[size], heap_g[size], heap_n[size])
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
@@ -535,10 +618,11 @@ def _expand(  # type: ignore[no-untyped-def]
                     blocked_to = max(blocked_to, best + stop)
             count += 1
             g = t + 1 + npen
-            hh = float(abs(nx - tx) + abs(ny - ty))
-            if t_min - t - 1 > hh:
-                hh = t_min - t - 1
-            sift_up(heap_f, heap_g, heap_n, size, g + weight * hh, -g, c)
+            if endless:
+                _push(buckets, runs, nodes, state, 0, -g, c)
+            else:
+                hh = max(abs(nx - tx) + abs(ny - ty), t_min - t - 1)
+                _push(buckets, runs, nodes, state, 2 * g + weight2 * hh - low, hh, c)
             size += 1
         if found > 0:
             break

@@ -67,6 +67,9 @@ __all__ = ["SpaceTimePlanner", "PENALTY"]
 PENALTY = 50
 #: Weight of the heuristic: plans cost at most this times the best (see the module docstring).
 WEIGHT = 1.5
+#: Twice the weight: the compiled search's order is on ``2f = 2g + 3h``, an integer (search_kernel).
+_WEIGHT2 = round(2 * WEIGHT)
+assert _WEIGHT2 == 2 * WEIGHT and WEIGHT >= 1, "the compiled search's buckets need 2 × WEIGHT an integer, WEIGHT >= 1"
 #: How many times one search may check the rest of the current plan for resuming it.
 TAIL_CHECKS = 8
 _FREE = 4
@@ -317,7 +320,7 @@ class SpaceTimePlanner:
             limit,
             TAIL_CHECKS,
             PENALTY,
-            WEIGHT,
+            _WEIGHT2,
         )
         self.expansions += expansions
         if not found:
