@@ -5,7 +5,10 @@ vessel (by rank, the ids sorted, so the order of the scenario file does not matt
 cells and courses step by step and her last step; per step and 4 × 4-cell zone, a linked
 list of the vessels in the zone at that step (one entry per vessel and step, as in the
 index: under ``stay`` a vessel moored on her goal has entries up to the index's horizon,
-under ``leave`` none after her last step). The index notes which vessels changed
+under ``leave`` none after her last step). An entry is numbered ``rank × cap + step``, and her
+row holds her last cell at the steps after her last where she has entries, so the cell arrays
+read flat at an entry's number give its cell: the lists are walked without a division by
+``cap`` or a look at her last step (``entry_xs``, ``entry_ys``). The index notes which vessels changed
 (``FleetIndex.dirty``); :meth:`FleetArrays.sync` re-enters only those, and rebuilds
 everything only when the horizon outgrows the arrays (rare: the slack is half again).
 
@@ -90,6 +93,8 @@ class FleetArrays:
         self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
         self.xs = np.zeros((n, cap), np.int32)
         self.ys = np.zeros((n, cap), np.int32)
+        # The same, flat: an entry's cell, read by its number (entry r * cap + t: row r, step t).
+        self.entry_xs, self.entry_ys = self.xs.reshape(-1), self.ys.reshape(-1)
         self.courses = np.full((n, cap), -1, np.int8)
         self.ends = np.full(n, -1, np.int32)
         self.next = np.full(n * cap, -1, np.int32)
@@ -135,7 +140,7 @@ class FleetArrays:
 
     def kernel_args(self) -> tuple:  # type: ignore[type-arg]
         """What the compiled search reads, in its order."""
-        return (self.xs, self.ys, self.courses, self.ends, self.next, self.head)
+        return (self.xs, self.ys, self.courses, self.ends, self.next, self.head, self.entry_xs, self.entry_ys)
 
     def kernel_sizes(self) -> tuple[int, int, int, int, int, int, int]:
         return (self.zones, self.zones_x, self.cap, self.horizon, self.x0, self.y0, self.shift)
@@ -143,8 +148,9 @@ class FleetArrays:
 
 @njit(cache=True)
 def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-def]
-    """Enter (or take out) vessel ``r``'s entries for steps ``first..last``."""
-    xs, ys, courses, ends, nxt, head = fleet
+    """Enter (or take out) vessel ``r``'s entries for steps ``first..last``. An entered step after her
+    last (moored) gets her last cell in her row too: an entry's cell is then her row at its step."""
+    xs, ys, courses, ends, nxt, head, _, _ = fleet
     cap = sizes[2]
     end = ends[r]
     for t in range(first, last + 1):
@@ -152,6 +158,8 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
         z = zone_of(sizes, xs[r, s], ys[r, s], t)
         e = r * cap + t
         if add:
+            if t > end:
+                xs[r, t], ys[r, t] = xs[r, end], ys[r, end]
             nxt[e] = head[z]
             head[z] = e
         else:
@@ -184,7 +192,7 @@ def _last_entry(end, horizon, stay):  # type: ignore[no-untyped-def]
 def _enter_row(fleet, sizes, r, xs, ys, courses, lo, hi, first, stay):  # type: ignore[no-untyped-def]
     """Cells ``lo:hi`` of ``xs, ys, courses`` made vessel ``r``'s row and last step, and her entries
     linked from step ``first`` on (those before it are in the lists already)."""
-    fxs, fys, fcourses, ends, _, _ = fleet
+    fxs, fys, fcourses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     end = hi - lo - 1
     for i in range(end + 1):
         fxs[r, i], fys[r, i], fcourses[r, i] = xs[lo + i], ys[lo + i], courses[lo + i]

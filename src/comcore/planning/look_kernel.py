@@ -194,7 +194,7 @@ def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last,
 
     Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
     ascending, and ``rows[k]`` partner ``k``'s first problem."""
-    xs, ys, courses, ends, nxt, head = fleet
+    xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     found_w, found_t = in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last)
     near, cuts, steps = _grouped(found_w, found_t, ends.shape[0])
     skipped = np.zeros(ends.shape[0], np.bool_)

@@ -115,20 +115,18 @@ def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-un
     """Whether a vessel other than ``me`` is in ``(x, y)`` at step ``t`` — and, with ``then``, in
     ``(tx, ty)`` at ``t + 1``. ``(x, y)`` is a cell of the arrays' box (the grid's are: no check
     here, it would cost a tenth of the search)."""
-    xs, ys, courses, ends, nxt, head = fleet
+    xs, ys, courses, ends, nxt, head, entry_xs, entry_ys = fleet
     cap, horizon = sizes[2], sizes[3]
     tt = t if t < horizon else horizon
+    mine = me * cap  # her entries: mine .. mine + cap - 1 (an entry's cell is at its number: no division)
     e = head[zone_of(sizes, x, y, tt)]
     while e >= 0:
-        r = e // cap
-        if r != me:
-            cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
-            if cx == x and cy == y:
-                if not then:
-                    return True
-                ax, ay = _cell_at(xs, ys, ends, stay, r, t + 1)
-                if ax == tx and ay == ty:
-                    return True
+        if entry_xs[e] == x and entry_ys[e] == y and (e < mine or e >= mine + cap):
+            if not then:
+                return True
+            ax, ay = _cell_at(xs, ys, ends, stay, e // cap, t + 1)
+            if ax == tx and ay == ty:
+                return True
         e = nxt[e]
     return False
 
@@ -137,21 +135,19 @@ def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-un
 def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
     """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out`` (room for the whole
     fleet), in rank order; how many."""
-    xs, ys, courses, ends, nxt, head = fleet
+    nxt, head, entry_xs, entry_ys = fleet[4], fleet[5], fleet[6], fleet[7]
     zones, zones_x, cap, horizon, x0, y0, shift = sizes
     tt = t if t < horizon else horizon
+    mine = me * cap  # her entries (see _there)
     n = 0
     zones_y = zones // zones_x
     for zy in range(max(0, (y - y0 - _CQ) >> shift), min(zones_y - 1, (y - y0 + _CQ) >> shift) + 1):
         for zx in range(max(0, (x - x0 - _CQ) >> shift), min(zones_x - 1, (x - x0 + _CQ) >> shift) + 1):
             e = head[tt * zones + zy * zones_x + zx]
             while e >= 0:
-                r = e // cap
-                if r != me:
-                    cx, cy = _cell_at(xs, ys, ends, stay, r, tt)
-                    if -_CQ <= cx - x <= _CQ and -_CQ <= cy - y <= _CQ:
-                        out[n] = r
-                        n += 1
+                if -_CQ <= entry_xs[e] - x <= _CQ and -_CQ <= entry_ys[e] - y <= _CQ and (e < mine or e >= mine + cap):
+                    out[n] = e // cap
+                    n += 1
                 e = nxt[e]
     for i in range(1, n):  # insertion sort: a handful
         v = out[i]
@@ -168,7 +164,7 @@ def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near
     """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
     step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]`` (room for
     the whole fleet there: :func:`_room`). Returns ``(how many, breaches)``."""
-    xs, ys, courses, ends, nxt, head = fleet
+    xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     m = _near(fleet, sizes, stay, me, nx, ny, t, near)
     if m == 0:
         return 0, 0
@@ -488,8 +484,11 @@ def _expand(  # type: ignore[no-untyped-def]
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
     no room for one more expansion (before it starts: ``search`` grows them and runs this again).
     It works on borrowed views of its arrays (:mod:`.borrowed`: its caller holds them)."""
-    xs, ys, courses, ends, nxt, head = fleet
-    fleet = (borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head))
+    xs, ys, courses, ends, nxt, head, entry_xs, entry_ys = fleet
+    fleet = (
+        borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head),
+        borrowed(entry_xs), borrowed(entry_ys),
+    )  # fmt: skip
     water, fx, fy, near, pool = borrowed(water), borrowed(fx), borrowed(fy), borrowed(near), borrowed(pool)
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
     buckets, runs = borrowed(buckets), borrowed(runs)
