@@ -1,8 +1,9 @@
-"""A binary heap in three arrays, for the compiled searches: keys ``(f, g, n)`` compared as a tuple.
+"""A binary heap in three arrays, for phase 1's compiled A*: keys ``(f, g, n)`` compared as a tuple.
 
-``heapq`` on the Python searches' tuple entries pops in the order of the tuples; these pop in
+``heapq`` on the Python search's tuple entries pops in the order of the tuples; this pops in
 the same order (every entry's ``n`` is unique, so the order is total and the two heaps agree
-whatever their shapes). ``f`` may be a float (the space-time search) or an integer (phase 1).
+whatever their shapes). (The space-time search keeps its open list as a bucket queue instead:
+``search_kernel._push``.)
 
 Also the compiled loops' one way of growing an array that is full: :func:`grown` (1-d, doubled)
 and :func:`grown_rows` (2-d, its first rows kept).
