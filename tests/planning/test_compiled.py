@@ -111,7 +111,7 @@ def _compare_arrays(index, operations, read_after, each=False):
     near = search_kernel.np.empty(8, search_kernel.np.int32)
     for t, x, y, me in itertools.product(range(index.horizon + 2), range(-3, 10), range(-3, 10), (-1, 0, 2)):
         exclude = None if me < 0 else "abcd"[me]
-        n = search_kernel._near(args, sizes, stay, me, x, y, t, near)
+        n = search_kernel._near(args, sizes, me, x, y, t, near)
         assert ["abcd"[r] for r in near[:n]] == (index.near_of((x, y), t, exclude) or [])
         inside = fleet.x0 <= x < fleet.x0 + fleet.width and fleet.y0 <= y < fleet.y0 + fleet.height
         if not inside:

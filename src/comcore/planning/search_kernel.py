@@ -132,7 +132,7 @@ def _there(fleet, sizes, stay, me, x, y, t, then, tx, ty):  # type: ignore[no-un
 
 
 @njit(cache=True, inline="always")
-def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
+def _near(fleet, sizes, me, x, y, t, out):  # type: ignore[no-untyped-def]
     """The vessels within close-quarters range of ``(x, y)`` at ``t`` into ``out`` (room for the whole
     fleet), in rank order; how many."""
     nxt, head, entry_xs, entry_ys = fleet[4], fleet[5], fleet[6], fleet[7]
@@ -160,12 +160,12 @@ def _near(fleet, sizes, stay, me, x, y, t, out):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, inline="always")
-def _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # type: ignore[no-untyped-def]
+def _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
     step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]`` (room for
     the whole fleet there: :func:`_room`). Returns ``(how many, breaches)``."""
     xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
-    m = _near(fleet, sizes, stay, me, nx, ny, t, near)
+    m = _near(fleet, sizes, me, nx, ny, t, near)
     if m == 0:
         return 0, 0
     breaches = 0
@@ -243,7 +243,7 @@ def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_aft
         if (nx != x or ny != y) and _swapping(fleet, sizes, stay, me, x, y, nx, ny, t):
             return 0, j
         e0, top = _rewound(pool, e0, n_eps, top, near.shape[0])
-        m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
+        m, breaches = _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
         if breaches and strict:
             return 0, j
         total += breaches
@@ -514,7 +514,7 @@ def _expand(  # type: ignore[no-untyped-def]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
             m, breaches = _step(
-                fleet, sizes, stay, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
+                fleet, sizes, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
             )
             if breaches:
                 continue
@@ -571,7 +571,7 @@ def _expand(  # type: ignore[no-untyped-def]
             if nh == _FREE or not rules:
                 pass
             elif not strict or at_goal or resumable:
-                m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
+                m, breaches = _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
                 if breaches and strict:
                     continue
             else:
@@ -646,13 +646,13 @@ def _cells(nodes, n):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: ignore[no-untyped-def]
+def episodes_along(fleet, sizes, me, oxs, oys, ocourses, t_end):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._episodes_along: the open episodes at ``t_end`` of the own plan ``oxs, oys``
     (courses ``ocourses``, -1 for none), as rows of the pool (``(0, 4)``: none)."""
     near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     first = 0
     for s in range(t_end, -1, -1):
-        m = _near(fleet, sizes, stay, me, oxs[s], oys[s], s, near)
+        m = _near(fleet, sizes, me, oxs[s], oys[s], s, near)
         if m == 0:
             first = s + 1
             break
@@ -664,13 +664,13 @@ def episodes_along(fleet, sizes, stay, me, oxs, oys, ocourses, t_end):  # type: 
             return np.empty((0, 4), np.int32)
         px, py = (oxs[t - 1], oys[t - 1]) if t else (oxs[t], oys[t])
         pool = _room(pool, top, near.shape[0])
-        m, _ = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, px, py, h, oxs[t], oys[t], t, near)
+        m, _ = _step(fleet, sizes, me, pool, top, e0, n_eps, px, py, h, oxs[t], oys[t], t, near)
         e0, n_eps, top = top, m, top + m
     return pool[e0 : e0 + n_eps].copy()
 
 
 @njit(cache=True)
-def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: ignore[no-untyped-def]
+def breaches_along(fleet, sizes, me, pxs, pys, t0, course, eps):  # type: ignore[no-untyped-def]
     """SpaceTimePlanner._breaches: the breaches of the plan ``pxs, pys`` after step ``t0``."""
     near = np.empty(max(1, fleet[3].shape[0]), np.int32)
     pool = _walk_pool(eps, near.shape[0])
@@ -684,7 +684,7 @@ def breaches_along(fleet, sizes, stay, me, pxs, pys, t0, course, eps):  # type: 
         elif course == _FREE:
             continue
         e0, top = _rewound(pool, e0, n_eps, top, near.shape[0])
-        m, breaches = _step(fleet, sizes, stay, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
+        m, breaches = _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, course, nx, ny, t, near)
         e0, n_eps, top = top, m, top + m
         total += breaches
     return total
@@ -703,7 +703,7 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
         x, y = _at(oxs, oys, own_end, stay, t)
         if x == _GONE:
             continue  # she has left
-        m = _near(fleet, sizes, stay, me, x, y, t, near)
+        m = _near(fleet, sizes, me, x, y, t, near)
         if n + m > out_w.shape[0]:
             size = max(2 * out_w.shape[0], n + m)
             grown_w, grown_t = np.empty(size, np.int64), np.empty(size, np.int64)

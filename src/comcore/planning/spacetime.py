@@ -296,7 +296,7 @@ class SpaceTimePlanner:
         if course is None:
             eps = np.empty((0, 4), np.int32)
         else:
-            eps = search_kernel.episodes_along(args, sizes, self.stay, me, oxs, oys, ocourses, t0)
+            eps = search_kernel.episodes_along(args, sizes, me, oxs, oys, ocourses, t0)
         if prefix[-1] == vessel.goal and self._goal_ok(vessel.goal, t0):
             return prefix, 0
         fx, fy = (oxs, oys) if follow is own.path else xy_arrays(follow if follow is not None else ())
@@ -337,7 +337,7 @@ class SpaceTimePlanner:
             return path, npen // PENALTY + more
         if rules:
             return path, npen // PENALTY
-        breaches = search_kernel.breaches_along(args, sizes, self.stay, me, xs, ys, t0, course0, eps)
+        breaches = search_kernel.breaches_along(args, sizes, me, xs, ys, t0, course0, eps)
         return path, int(breaches)
 
     def _tail_clear(
