@@ -164,14 +164,44 @@ def _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # 
     """SpaceTimePlanner._step: the episodes open after moving ``(x, y) -> (nx, ny)`` on course ``h`` at
     step ``t`` (those at ``pool[e0 : e0 + n_eps]`` open before), written at ``pool[top:]`` (room for
     the whole fleet there: :func:`_room`). Returns ``(how many, breaches)``."""
-    xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     m = _near(fleet, sizes, me, nx, ny, t, near)
+    return _merged(fleet, pool, top, e0, n_eps, x, y, h, nx, ny, t, near, 0, m)
+
+
+@njit(cache=True, inline="always")
+def _near_memo(fleet, sizes, me, x, y, t, near, memo, n_memo, store, store_top, width, height):  # type: ignore[no-untyped-def]
+    """:func:`_near` remembered for the search: ``(offset, how many, n_memo, store_top)``, the vessels
+    within range of ``(x, y)`` at ``t`` being ``store[offset : offset + how many]`` (the memo's rows
+    and the store's length after). A search asks again and
+    again about the same cell and step (other courses, other parents: two calls in three, measured on
+    100 vessels on 32 × 32), and the answer depends on nothing else; ``memo`` maps the cell and step
+    (the horizon's for later steps) to where the answer is in ``store`` (room for the whole fleet
+    after ``store_top``: :func:`_expand` sees to it)."""
+    horizon = sizes[3]
+    tt = t if t < horizon else horizon
+    key = (tt * height + y) * width + x
+    row = _slot(memo, key)
+    value = memo[row, 1]
+    if value >= 0:
+        return value >> _COUNT_BITS, value & _COUNT_MASK, n_memo, store_top
+    m = _near(fleet, sizes, me, x, y, t, near)
+    for j in range(m):
+        store[store_top + j] = near[j]
+    memo[row, 0], memo[row, 1] = key, (store_top << _COUNT_BITS) | m
+    return store_top, m, n_memo + 1, store_top + m
+
+
+@njit(cache=True, inline="always")
+def _merged(fleet, pool, top, e0, n_eps, x, y, h, nx, ny, t, near, at, m):  # type: ignore[no-untyped-def]
+    """The rest of :func:`_step`, given the vessels within range of ``(nx, ny)`` at ``t``:
+    ``near[at : at + m]``, in rank order."""
+    xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     if m == 0:
         return 0, 0
     breaches = 0
     i = 0
     for j in range(m):
-        k = near[j]
+        k = near[at + j]
         while i < n_eps and pool[e0 + i, 0] < k:
             i += 1
         end = ends[k]
@@ -296,7 +326,11 @@ def _rehashed(table):  # type: ignore[no-untyped-def]
 # The search's counters between runs of its loop (`_expand`), kept in one array.
 _SIZE, _COUNT, _TOP, _EXPANSIONS, _CHECKS, _BLOCKED_TO, _CLOSED = 0, 1, 2, 3, 4, 5, 6
 _CURSOR, _LAST_BUCKET, _FREE_RUN, _RUNS = 7, 8, 9, 10
+_STORE_TOP, _MEMO = 11, 12
+_STATE_SIZE = 13
 _NEED_ROOM = -1
+_COUNT_BITS = 24  # a memo's value: the offset of its vessels in the store, then how many (< 2**24)
+_COUNT_MASK = (1 << _COUNT_BITS) - 1
 # The nodes' columns: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet),
 # episodes in the key, the next node in its run of the open list (-1: the last).
 _NODE_COLUMNS, _NEXT = 10, 9
@@ -404,6 +438,11 @@ def search(  # type: ignore[no-untyped-def]
     When the goal is taken only after a visit that never ends, every ``f`` is infinite and the
     order is ``(-g, node)``: one bucket, runs by ``-g``.
 
+    The vessels within range of a cell at a step — what judging a move there starts from — are
+    remembered for the search (:func:`_near_memo`): two in three judgements ask about a cell and
+    step asked about before (another course, another parent), and the zone walk that answers
+    them was a quarter of the search's time.
+
     The loop itself is :func:`_expand`; this makes its arrays and grows them between its runs
     (it stops before an expansion that might not have the room). No array is reassigned inside
     the loop, on purpose: numba counts the references of an array variable reassigned in a
@@ -445,7 +484,9 @@ def search(  # type: ignore[no-untyped-def]
         resume_next[k] = resume_at[i, 1]
         resume_at[i, 0], resume_at[i, 1] = key, k
         n_resume += 1
-    state = np.zeros(11, np.int64)
+    memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
+    store = np.empty(max(1024, 12 * fleet_size), np.int32)
+    state = np.zeros(_STATE_SIZE, np.int64)
     state[_COUNT], state[_TOP] = 1, n_start
     state[_CURSOR], state[_LAST_BUCKET], state[_FREE_RUN], state[_RUNS] = b0, -1, -1, 0
     _push(buckets, runs, nodes, state, b0, sub0, 0)
@@ -456,7 +497,7 @@ def search(  # type: ignore[no-untyped-def]
         found, c, best, npen, more = _expand(
             fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
             fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next,
-            state,
+            memo, store, state,
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
@@ -470,6 +511,10 @@ def search(  # type: ignore[no-untyped-def]
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
             closed = _rehashed(closed)
+        if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
+            store = grown(store)
+        if 2 * (state[_MEMO] + 6) > memo.shape[0]:
+            memo = _rehashed(memo)
     if found == 0:
         return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS]
     return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS]
@@ -478,7 +523,8 @@ def search(  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def _expand(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules, fx, fy,
-    limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next, state,
+    limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next, memo, store,
+    state,
 ):  # fmt: skip
     """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
@@ -493,10 +539,12 @@ def _expand(  # type: ignore[no-untyped-def]
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
     buckets, runs = borrowed(buckets), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
+    memo, store = borrowed(memo), borrowed(store)
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
     size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
     expansions, checks, blocked_to, n_closed = state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED]
+    store_top, n_memo = state[_STORE_TOP], state[_MEMO]
     found, found_node, found_k, found_pen, found_more = 0, -1, -1, 0, 0
     while size > 0 and expansions < limit:
         if (
@@ -505,6 +553,8 @@ def _expand(  # type: ignore[no-untyped-def]
             or state[_LAST_BUCKET] + rise + 1 > buckets.shape[0]
             or top + 6 * fleet_size > pool.shape[0]
             or 2 * (n_closed + 1) > closed.shape[0]
+            or store_top + 6 * fleet_size > store.shape[0]
+            or 2 * (n_memo + 6) > memo.shape[0]
         ):
             found = _NEED_ROOM
             break
@@ -513,8 +563,11 @@ def _expand(  # type: ignore[no-untyped-def]
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
-            m, breaches = _step(
-                fleet, sizes, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near
+            at, m, n_memo, store_top = _near_memo(
+                fleet, sizes, me, x, y, t, near, memo, n_memo, store, store_top, width, height
+            )
+            m, breaches = _merged(
+                fleet, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, store, at, m
             )
             if breaches:
                 continue
@@ -571,7 +624,10 @@ def _expand(  # type: ignore[no-untyped-def]
             if nh == _FREE or not rules:
                 pass
             elif not strict or at_goal or resumable:
-                m, breaches = _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near)
+                at, m, n_memo, store_top = _near_memo(
+                    fleet, sizes, me, nx, ny, t + 1, near, memo, n_memo, store, store_top, width, height
+                )
+                m, breaches = _merged(fleet, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, store, at, m)
                 if breaches and strict:
                     continue
             else:
@@ -627,6 +683,7 @@ def _expand(  # type: ignore[no-untyped-def]
             break
     state[_SIZE], state[_COUNT], state[_TOP] = size, count, top
     state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED] = expansions, checks, blocked_to, n_closed
+    state[_STORE_TOP], state[_MEMO] = store_top, n_memo
     return found, found_node, found_k, found_pen, found_more
 
 
