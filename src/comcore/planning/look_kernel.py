@@ -95,33 +95,53 @@ def fleet_in_range(xs, ys, offsets, stay, last):  # type: ignore[no-untyped-def]
     ``(pa, pb, cuts, ts)``, pair ``k`` being ``(pa[k], pb[k])`` at steps ``ts[cuts[k]:cuts[k + 1]]``
     (ascending), pairs in order. After her last step a vessel is moored on it (``stay``) or gone."""
     n = offsets.shape[0] - 1
-    cap = max(1024, 4 * n)
-    found = np.empty((3, cap), np.int64)
-    m = _pairs_by_step(xs, ys, offsets, stay, last, found)
-    if m > cap:  # a second pass with room for all: growing the arrays inside the loop made it 8 × slower
-        found = np.empty((3, m), np.int64)
-        _pairs_by_step(xs, ys, offsets, stay, last, found)
-    key = found[0, :m] * n + found[1, :m]
-    order = np.argsort(key, kind="mergesort")  # (stable: each pair's steps stay ascending)
-    ts = found[2, :m][order]
-    key = key[order]
+    found = np.empty((3, max(1024, 4 * n)), np.int64)
+    m, t = _pairs_by_step(xs, ys, offsets, stay, 0, last, found, 0)
+    while t <= last:  # out of room at step t: twice the room, and on from that step (growing the
+        bigger = np.empty((3, 2 * found.shape[1]), np.int64)  # array inside the loop made it 8 × slower)
+        bigger[:, :m] = found[:, :m]
+        found = bigger
+        m, t = _pairs_by_step(xs, ys, offsets, stay, t, last, found, m)
+    # By pair, each pair's steps ascending: found in step order, so a stable sort by the second
+    # vessel then by the first (two counting passes: linear, where a merge sort was a third of this).
+    by_b = _stable_by(found[1, :m], np.arange(m), n)
+    order = _stable_by(found[0, :m], by_b, n)
+    pa_all, pb_all, ts = found[0, :m][order], found[1, :m][order], found[2, :m][order]
     cuts = np.empty(m + 1, np.int64)
     pairs = 0
     for q in range(m):
-        if q == 0 or key[q] != key[q - 1]:
+        if q == 0 or pa_all[q] != pa_all[q - 1] or pb_all[q] != pb_all[q - 1]:
             cuts[pairs] = q
             pairs += 1
     cuts[pairs] = m
     pa, pb = np.empty(pairs, np.int64), np.empty(pairs, np.int64)
     for p in range(pairs):
-        pa[p], pb[p] = key[cuts[p]] // n, key[cuts[p]] % n
+        pa[p], pb[p] = pa_all[cuts[p]], pb_all[cuts[p]]
     return pa, pb, cuts[: pairs + 1].copy(), ts
 
 
 @njit(cache=True)
-def _pairs_by_step(xs, ys, offsets, stay, last, found):  # type: ignore[no-untyped-def]
-    """The pairs within range, step by step: ``(a, b, t)`` into the columns of ``found`` while there
-    is room; returns how many there are (all of them counted)."""
+def _stable_by(values, order, n):  # type: ignore[no-untyped-def]
+    """``order`` (indices into ``values``, each of ``0..n-1``) rearranged by ``values[order]``,
+    stably: a counting sort."""
+    start = np.zeros(n + 1, np.int64)
+    for q in range(order.shape[0]):
+        start[values[order[q]] + 1] += 1
+    for v in range(n):
+        start[v + 1] += start[v]
+    out = np.empty(order.shape[0], np.int64)
+    for q in range(order.shape[0]):
+        v = values[order[q]]
+        out[start[v]] = order[q]
+        start[v] += 1
+    return out
+
+
+@njit(cache=True)
+def _pairs_by_step(xs, ys, offsets, stay, first, last, found, m):  # type: ignore[no-untyped-def]
+    """The pairs within range, step by step from ``first``: ``(a, b, t)`` into the columns of ``found``
+    after its first ``m``. Returns ``(m, t)``: how many there are then, and ``last + 1`` — or, when
+    ``found`` is full, those of the steps before ``t`` and the step ``t`` to go on from."""
     n = offsets.shape[0] - 1
     cap = found.shape[1]
     x0, y0 = xs.min(), ys.min()
@@ -132,8 +152,8 @@ def _pairs_by_step(xs, ys, offsets, stay, last, found):  # type: ignore[no-untyp
     stamp = np.full(zx * zy, -1, np.int64)  # the step a zone's list is of (older lists are empty)
     nxt = np.empty(n, np.int64)
     cx, cy = np.empty(n, np.int64), np.empty(n, np.int64)
-    m = 0
-    for t in range(last + 1):
+    for t in range(first, last + 1):
+        m_before = m
         for i in range(n):
             lo, hi = offsets[i], offsets[i + 1]
             if lo + t < hi:
@@ -145,23 +165,25 @@ def _pairs_by_step(xs, ys, offsets, stay, last, found):  # type: ignore[no-untyp
             x, y = xs[k], ys[k]
             cx[i], cy[i] = x, y
             gx, gy = (x - x0) >> shift, (y - y0) >> shift
-            for qy in range(max(gy - 1, 0), min(gy + 1, zy - 1) + 1):
-                for qx in range(max(gx - 1, 0), min(gx + 1, zx - 1) + 1):
+            # (the zones the range reaches: two a side at most, zones being four cells at least)
+            for qy in range(max(0, (y - y0 - _CQ) >> shift), min(zy - 1, (y - y0 + _CQ) >> shift) + 1):
+                for qx in range(max(0, (x - x0 - _CQ) >> shift), min(zx - 1, (x - x0 + _CQ) >> shift) + 1):
                     z = qy * zx + qx
                     if stamp[z] != t:
                         continue
                     j = head[z]
                     while j >= 0:
                         if abs(cx[j] - x) <= _CQ and abs(cy[j] - y) <= _CQ:
-                            if m < cap:
-                                found[0, m], found[1, m], found[2, m] = j, i, t
+                            if m == cap:
+                                return m_before, t
+                            found[0, m], found[1, m], found[2, m] = j, i, t
                             m += 1
                         j = nxt[j]
             z = gy * zx + gx
             if stamp[z] != t:
                 stamp[z], head[z] = t, -1
             nxt[i], head[z] = head[z], i
-    return m
+    return m, last + 1
 
 
 @njit(cache=True)
