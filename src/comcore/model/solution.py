@@ -8,7 +8,7 @@ from operator import eq, ne
 from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
-from comcore.model.geometry import Cell
+from comcore.model.geometry import HEADING_OF_DELTA, Cell
 
 __all__ = [
     "first_action",
@@ -149,17 +149,26 @@ def holds(path: Path) -> tuple[int, ...]:
 
 def first_action(old: Path, new: Path) -> str | None:
     """How ``new`` first departs from ``old``: ``starboard``, ``port`` or ``slow-down`` (``None``: same path)."""
-    from comcore.model.geometry import Heading
-
     # The first step after the start where they differ (found in C: they agree for most of their length).
     for k in compress(count(1), map(ne, old[1:], new[1:])):
         if new[k] == new[k - 1]:
             return "slow-down"
         if old[k] == old[k - 1]:
             return "speed-up"
-        was, now = Heading.between(old[k - 1], old[k]), Heading.between(new[k - 1], new[k])
-        return "starboard" if now is was.starboard else "port" if now is was.port else "other"
+        was, now = _heading(old[k - 1], old[k]), _heading(new[k - 1], new[k])
+        turn = (now - was) % 4  # (headings clockwise from north: a quarter to starboard is +1)
+        return "starboard" if turn == 1 else "port" if turn == 3 else "other"
     return None if old == new else "other"
+
+
+def _heading(a: Cell, b: Cell) -> int:
+    """``Heading.between(a, b)`` as its number (raises the same ``ValueError`` on a move that is not one cell)."""
+    h = HEADING_OF_DELTA.get((b[0] - a[0], b[1] - a[1]))
+    if h is None:
+        from comcore.model.geometry import Heading
+
+        return int(Heading.between(a, b))  # (raises)
+    return h
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,7 @@ that step's vertex conflict comes before every breach from it on.
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Set
-from heapq import heappop, heappush
+from heapq import heapify, heappop, heappush
 from operator import itemgetter
 
 from comcore.model.conflict import Conflict
@@ -57,8 +57,7 @@ class ProblemWatch:
         # The first look at the whole fleet is vectorised or compiled (and needs none of the
         # index's tables, which a plan without conflicts never builds); changes then use them.
         if compiled.on() and len(index.tracks) > 1:
-            for pair, row in _first_look_compiled(index.tracks, index.stay):
-                self._record(pair, row)
+            self._record_first(_first_look_compiled(index.tracks, index.stay))
             return
         tracks = index.tracks
         for (a, b), steps in in_range_steps(tracks, index.stay).items():
@@ -268,6 +267,20 @@ class ProblemWatch:
         for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
             yield ((v, wid) if v < wid else (wid, v)), row
+
+    def _record_first(self, found: Iterator[tuple[Pair, list[int]]]) -> None:
+        """:meth:`_record` of every pair's first problem (as a compiled row) of the first look, into
+        an empty watch: the heap made at once (a crowd has hundreds)."""
+        tracks, with_, heap = self.index.tracks, self._with, self._heap
+        for pair, row in found:
+            a, b = pair
+            with_.setdefault(a, set()).add(b)
+            with_.setdefault(b, set()).add(a)
+            self._version[pair] = 1
+            self._rows[pair] = row
+            self._at[pair] = row[1] + (row[0] == SWAP)
+            heap.append((_row_order(a, b, tracks[a], row), pair, 1))
+        heapify(heap)
 
     def _record(self, pair: Pair, problem: Problem | list[int]) -> None:
         """Enter ``pair``'s first problem: a :class:`Problem`, or a row of the compiled judgement
@@ -569,7 +582,9 @@ def judge_pair(
     first: Problem | None = None
     ep: Episode | None = None
     code = NOT_JUDGED
+    ha0 = hb0 = None  # the courses on entering the episode
     prev_t = -2
+    end_a, end_b = ta.end, tb.end
     for t in steps:
         ca, cb = ta.cell(t), tb.cell(t)
         assert ca is not None and cb is not None
@@ -579,13 +594,14 @@ def judge_pair(
                 return episodes, first
         entry = t != prev_t + 1
         prev_t = t
+        under_way = 0 < end_a and t <= end_a and 0 < end_b and t <= end_b  # (both: Track.under_way)
         if entry or ep is None:
-            code = entry_code(ta.course(t), tb.course(t), ta.under_way(t), tb.under_way(t))
+            ha0, hb0 = ta.course(t), tb.course(t)
+            code = entry_code(ha0, hb0, under_way, under_way)
             ep = new_episode(a, b, t, code)
             episodes.append(ep)
         ep.end = t
-        if code != NOT_JUDGED and ta.under_way(t) and tb.under_way(t):
-            ha0, hb0 = ta.course(ep.start), tb.course(ep.start)
+        if code != NOT_JUDGED and under_way:
             assert ha0 is not None and hb0 is not None
             if entry:
                 found = step_violations(code, ha0, hb0, None, ca, None, cb)
