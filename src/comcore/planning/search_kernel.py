@@ -171,12 +171,12 @@ def _step(fleet, sizes, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near):  # 
 @njit(cache=True, inline="always")
 def _near_memo(fleet, sizes, me, x, y, t, near, memo, n_memo, store, store_top, width, height):  # type: ignore[no-untyped-def]
     """:func:`_near` remembered for the search: ``(offset, how many, n_memo, store_top)``, the vessels
-    within range of ``(x, y)`` at ``t`` being ``store[offset : offset + how many]`` (the memo's rows
-    and the store's length after). A search asks again and
-    again about the same cell and step (other courses, other parents: two calls in three, measured on
-    100 vessels on 32 × 32), and the answer depends on nothing else; ``memo`` maps the cell and step
-    (the horizon's for later steps) to where the answer is in ``store`` (room for the whole fleet
-    after ``store_top``: :func:`_expand` sees to it)."""
+    within range of ``(x, y)`` at ``t`` being ``store[offset : offset + how many]`` (then the memo's
+    rows and the store's length). A search asks again and again about the same cell and step (other
+    courses, other parents: two calls in three on 100 vessels on 32 × 32, counted in the Python
+    search, which remembers them too), and the answer depends on nothing else: ``memo`` maps the
+    cell and step (the horizon's for later steps, as the walk reads them) to where the answer is in
+    ``store`` (room for the whole fleet after ``store_top``: :func:`_expand` sees to it)."""
     horizon = sizes[3]
     tt = t if t < horizon else horizon
     key = (tt * height + y) * width + x
