@@ -38,7 +38,7 @@ from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, holds
 from comcore.model.vessel import Vessel
-from comcore.planning import path_arrays
+from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.occupancy import FleetIndex
@@ -46,7 +46,7 @@ from comcore.planning.problems import Problem, Situation, conflict_situation, ep
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
-from comcore.planning.watch import ProblemWatch
+from comcore.planning.watch import ProblemWatch, first_problems
 
 __all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
@@ -109,9 +109,15 @@ def repair(
     shared = _shared_goal(scenario, paths)
     if shared is not None:
         return Outcome(paths, nodes, encounters, [shared], [])
+    # Where the solution list runs in Python (a small fleet's does), the watch's first look comes
+    # before the index and the watch are built: a calm scene needs neither, and they were a
+    # quarter of its phase 2 (two vessels on 7 × 7: 50 → 38 µs). The watch then starts from it.
+    first = None if compiled.on() else first_problems(tracks_for(scenario, paths), scenario.at_goal is AtGoal.STAY)
+    if first == {}:
+        return Outcome(paths, [Node(0)], encounters, [], [])
     headings = {v.id: v.heading for v in scenario.vessels}
     index = FleetIndex(scenario.at_goal, headings, paths)  # kept in step with `paths` by _apply
-    watch = ProblemWatch(index)  # and the pairs' problems with the index
+    watch = ProblemWatch(index, first)  # and the pairs' problems with the index
     splices_used = 0
     prioritised_done = False
     bound = max_iterations + len(vessels) + 2

@@ -32,7 +32,7 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
-__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_breaches"]
+__all__ = ["ProblemWatch", "judge_pair", "first_problem", "first_problems", "first_breaches"]
 
 Pair = tuple[str, str]
 
@@ -46,7 +46,9 @@ class ProblemWatch:
     one.
     """
 
-    def __init__(self, index: FleetIndex) -> None:
+    def __init__(self, index: FleetIndex, first: Mapping[Pair, Problem] | None = None) -> None:
+        """``first``: each pair's first problem in the index's plans, pairs without one left out,
+        if the caller has looked already (as the Python look below would find them)."""
         self.index = index
         self.best: dict[Pair, Problem] = {}
         self._rows: dict[Pair, list[int]] = {}  # pairs' first problems as compiled rows, made Problems when read
@@ -56,14 +58,11 @@ class ProblemWatch:
         self._heap: list[tuple[tuple, Pair, int]] = []  # type: ignore[type-arg]
         # The first look at the whole fleet is vectorised or compiled (and needs none of the
         # index's tables, which a plan without conflicts never builds); changes then use them.
-        if compiled.on() and len(index.tracks) > 1:
+        if first is None and compiled.on() and len(index.tracks) > 1:
             self._record_first(_first_look_compiled(index.tracks, index.stay))
             return
-        tracks = index.tracks
-        for (a, b), steps in in_range_steps(tracks, index.stay).items():
-            problem = first_problem(a, b, tracks[a], tracks[b], steps)
-            if problem is not None:
-                self._record((a, b), problem)
+        for pair, problem in (first_problems(index.tracks, index.stay) if first is None else first).items():
+            self._record(pair, problem)
 
     def update(self, vid: str, old: Track | None = None) -> None:
         """Recompute the pairs of ``vid``, whose plan has just changed in the index.
@@ -489,6 +488,17 @@ NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
 _RULES = ((1, "14", "starboard"), (2, "15", "ahead"), (4, "17", "stand-on"))  # search_kernel's breach bits
 
 
+def first_problems(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, Problem]:
+    """Each pair's first problem in the plans of ``tracks``, pairs without one left out (the
+    watch's first look as it runs in Python)."""
+    found = {}
+    for (a, b), steps in in_range_steps(tracks, stay).items():
+        problem = first_problem(a, b, tracks[a], tracks[b], steps)
+        if problem is not None:
+            found[(a, b)] = problem
+    return found
+
+
 def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Problem | None:
     """``judge_pair(a, b, ta, tb, steps, first_only=True)[1]`` — compiled if it may
     (:func:`search_kernel.pair_problems`, the same walk)."""
@@ -577,12 +587,14 @@ def judge_pair(
     a: str, b: str, ta: Track, tb: Track, steps: list[int], *, first_only: bool
 ) -> tuple[list[Episode], Problem | None]:
     """The close-quarters episodes of ``a < b`` over their in-range ``steps``, and the pair's
-    first problem. With ``first_only`` the walk stops at that problem."""
+    first problem. With ``first_only`` the walk stops at that problem and keeps no episodes (the
+    list is empty; a breach's problem carries its episode as far as it went)."""
     episodes: list[Episode] = []
     first: Problem | None = None
-    ep: Episode | None = None
+    ep: Episode | None = None  # the episode walked (with first_only none is kept: one is made for a breach)
+    start = -1  # its first step
     code = NOT_JUDGED
-    ha0 = hb0 = None  # the courses on entering the episode
+    ha0 = hb0 = None  # the courses on entering it
     prev_t = -2
     end_a, end_b = ta.end, tb.end
     for t in steps:
@@ -595,24 +607,32 @@ def judge_pair(
         entry = t != prev_t + 1
         prev_t = t
         under_way = 0 < end_a and t <= end_a and 0 < end_b and t <= end_b  # (both: Track.under_way)
-        if entry or ep is None:
+        if entry or start < 0:
             ha0, hb0 = ta.course(t), tb.course(t)
             code = entry_code(ha0, hb0, under_way, under_way)
-            ep = new_episode(a, b, t, code)
-            episodes.append(ep)
-        ep.end = t
+            start = t
+            if not first_only:
+                ep = new_episode(a, b, t, code)
+                episodes.append(ep)
+        if ep is not None:
+            ep.end = t
         if code != NOT_JUDGED and under_way:
             assert ha0 is not None and hb0 is not None
             if entry:
                 found = step_violations(code, ha0, hb0, None, ca, None, cb)
             else:
                 found = step_violations(code, ha0, hb0, ta.cell(t - 1), ca, tb.cell(t - 1), cb)
-            for rule, what in found:
-                ep.breaches.append((t, rule, what))
-            if found and first is None:
-                first = _breach_problem(a, b, t, ta, ep, *found[0])
-                if first_only:
-                    return episodes, first
+            if found:
+                breached = ep
+                if breached is None:  # (first_only: the episode as far as it goes, for the problem)
+                    breached = new_episode(a, b, start, code)
+                    breached.end = t
+                for rule, what in found:
+                    breached.breaches.append((t, rule, what))
+                if first is None:
+                    first = _breach_problem(a, b, t, ta, breached, *found[0])
+                    if first_only:
+                        return episodes, first
         na, nb = ta.cell(t + 1), tb.cell(t + 1)
         if first is None and na is not None and na != ca and na == cb and nb == ca:
             first = _swap_problem(a, b, t, ca, cb)
