@@ -192,6 +192,19 @@ def _near_memo(fleet, sizes, me, x, y, t, near, memo, n_memo, store, store_top, 
 
 
 @njit(cache=True, inline="always")
+def _step_memo(
+    fleet, sizes, me, pool, top, e0, n_eps, x, y, h, nx, ny, t, near, memo, n_memo, store, store_top, width, height
+):  # type: ignore[no-untyped-def]
+    """:func:`_step` with the vessels in range from :func:`_near_memo`: ``(how many, breaches,
+    n_memo, store_top)``."""
+    at, m, n_memo, store_top = _near_memo(
+        fleet, sizes, me, nx, ny, t, near, memo, n_memo, store, store_top, width, height
+    )
+    m, breaches = _merged(fleet, pool, top, e0, n_eps, x, y, h, nx, ny, t, store, at, m)
+    return m, breaches, n_memo, store_top
+
+
+@njit(cache=True, inline="always")
 def _merged(fleet, pool, top, e0, n_eps, x, y, h, nx, ny, t, near, at, m):  # type: ignore[no-untyped-def]
     """The rest of :func:`_step`, given the vessels within range of ``(nx, ny)`` at ``t``:
     ``near[at : at + m]``, in rank order."""
@@ -563,12 +576,10 @@ def _expand(  # type: ignore[no-untyped-def]
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
-            at, m, n_memo, store_top = _near_memo(
-                fleet, sizes, me, x, y, t, near, memo, n_memo, store, store_top, width, height
-            )
-            m, breaches = _merged(
-                fleet, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, store, at, m
-            )
+            m, breaches, n_memo, store_top = _step_memo(
+                fleet, sizes, me, pool, top, nodes[p, 6], nodes[p, 7], nodes[p, 0], nodes[p, 1], h, x, y, t, near,
+                memo, n_memo, store, store_top, width, height,
+            )  # fmt: skip
             if breaches:
                 continue
             nodes[n, 6], nodes[n, 7] = top, m
@@ -624,10 +635,10 @@ def _expand(  # type: ignore[no-untyped-def]
             if nh == _FREE or not rules:
                 pass
             elif not strict or at_goal or resumable:
-                at, m, n_memo, store_top = _near_memo(
-                    fleet, sizes, me, nx, ny, t + 1, near, memo, n_memo, store, store_top, width, height
-                )
-                m, breaches = _merged(fleet, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, store, at, m)
+                m, breaches, n_memo, store_top = _step_memo(
+                    fleet, sizes, me, pool, top, e0, n_eps, x, y, nh, nx, ny, t + 1, near,
+                    memo, n_memo, store, store_top, width, height,
+                )  # fmt: skip
                 if breaches and strict:
                     continue
             else:

@@ -270,20 +270,16 @@ class ProblemWatch:
     def _record_first(self, found: Iterator[tuple[Pair, list[int]]]) -> None:
         """:meth:`_record` of every pair's first problem (as a compiled row) of the first look, into
         an empty watch: the heap made at once (a crowd has hundreds)."""
-        tracks, with_, heap = self.index.tracks, self._with, self._heap
-        for pair, row in found:
-            a, b = pair
-            with_.setdefault(a, set()).add(b)
-            with_.setdefault(b, set()).add(a)
-            self._version[pair] = 1
-            self._rows[pair] = row
-            self._at[pair] = row[1] + (row[0] == SWAP)
-            heap.append((_row_order(a, b, tracks[a], row), pair, 1))
-        heapify(heap)
+        self._heap.extend(self._entered(pair, row) for pair, row in found)
+        heapify(self._heap)
 
     def _record(self, pair: Pair, problem: Problem | list[int]) -> None:
         """Enter ``pair``'s first problem: a :class:`Problem`, or a row of the compiled judgement
         (:func:`search_kernel.pair_problems`), made a problem only if it is read (most are not)."""
+        heappush(self._heap, self._entered(pair, problem))
+
+    def _entered(self, pair: Pair, problem: Problem | list[int]) -> tuple[tuple, Pair, int]:  # type: ignore[type-arg]
+        """:meth:`_record` but the heap: the pair's problem entered, and its heap entry returned."""
         a, b = pair
         self._with.setdefault(a, set()).add(b)
         self._with.setdefault(b, set()).add(a)
@@ -292,11 +288,10 @@ class ProblemWatch:
         if isinstance(problem, Problem):
             self.best[pair] = problem
             self._at[pair] = (problem.key[0] + 1) // 2  # (key[0]: 2t, or 2t + 1 for a swap from t to t + 1)
-            heappush(self._heap, (_order(problem), pair, version))
-        else:
-            self._rows[pair] = problem
-            self._at[pair] = problem[1] + (problem[0] == SWAP)
-            heappush(self._heap, (_row_order(a, b, self.index.tracks[a], problem), pair, version))
+            return (_order(problem), pair, version)
+        self._rows[pair] = problem
+        self._at[pair] = problem[1] + (problem[0] == SWAP)
+        return (_row_order(a, b, self.index.tracks[a], problem), pair, version)
 
 
 def _unchanged_until(old: Track, new: Track) -> int:
