@@ -75,7 +75,7 @@ def main() -> None:
             t = time.perf_counter()
             replayed = [kernel(*call) for call in calls]
             best[name] = min(best[name], time.perf_counter() - t)
-            expansions[name] = sum(int(found[5]) for found in replayed)
+            expansions[name] = sum(int(found[-1]) for found in replayed)
             if [_comparable(found) for found in replayed] != answers:
                 if name == "package":
                     raise SystemExit("a replayed search answered differently from the recorded one")
@@ -93,8 +93,8 @@ def main() -> None:
 
 
 def _comparable(found):  # type: ignore[no-untyped-def]
-    status, cells, k, penalty, more, expansions = found
-    return status, cells.tolist(), k, penalty, more, expansions
+    status, xs, ys, breaches, expansions = found
+    return status, xs.tolist(), ys.tolist(), breaches, expansions
 
 
 if __name__ == "__main__":

@@ -86,8 +86,7 @@ class HeadingAStar:
 
     @staticmethod
     def _compiled(grid: Grid, vessel: Vessel) -> Path:
-        from comcore.planning import astar_kernel  # (numba: imported on the first search)
-
+        astar_kernel = compiled.loops().astar_kernel  # (numba: imported on the first search)
         tables = _tables(grid)
         (sx, sy), (gx, gy) = vessel.start, vessel.goal
         heading = -1 if vessel.heading is None else int(vessel.heading)

@@ -27,8 +27,10 @@ import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
+from functools import cache
+from types import SimpleNamespace
 
-__all__ = ["AVAILABLE", "ENABLED", "ONE_OFF_FROM", "on", "consider", "prefer", "within"]
+__all__ = ["AVAILABLE", "ENABLED", "ONE_OFF_FROM", "on", "consider", "prefer", "within", "loops"]
 
 #: numba is installed.
 AVAILABLE = importlib.util.find_spec("numba") is not None
@@ -73,3 +75,22 @@ def prefer(wanted: bool = True) -> None:
     for a process that will solve many scenes, where loading the loops once is soon won back."""
     global _loaded
     _loaded = wanted
+
+
+@cache
+def loops() -> SimpleNamespace:
+    """The compiled loops' modules, imported on the first call (numba with them), then kept: a
+    function-level ``from comcore.planning import search_kernel`` costs 0.6–2 µs at every call, and
+    the hot callers run it tens of times a small solve (the paper's ten vessels: ~2 %)."""
+    import numpy as np
+
+    from comcore.planning import astar_kernel, fleet_arrays, look_kernel, quick_checks, search_kernel
+
+    return SimpleNamespace(
+        np=np,
+        astar_kernel=astar_kernel,
+        fleet_arrays=fleet_arrays,
+        look_kernel=look_kernel,
+        quick_checks=quick_checks,
+        search_kernel=search_kernel,
+    )

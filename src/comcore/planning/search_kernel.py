@@ -413,26 +413,50 @@ def _grown_buckets(buckets, last, need):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def search(  # type: ignore[no-untyped-def]
-    fleet,
-    sizes,
-    water,
-    stay,
-    me,
-    t_static,
-    start,
-    goal,
-    start_eps,
-    last_visit,
-    strict,
-    rules,
-    fx,
-    fy,
-    after,
-    limit,
-    tail_checks,
-    penalty,
-    weight2,
-):
+    fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
+    fx, fy, after, limit, tail_checks, penalty, weight2,
+):  # fmt: skip
+    """``SpaceTimePlanner.plan``'s compiled search, in one call: from step ``t0`` of the own plan
+    ``oxs, oys`` (courses ``ocourses``; her prefix is its first ``t0 + 1`` cells) on course
+    ``course0`` (4: free), her open episodes there (:func:`episodes_along`), the search
+    (:func:`_search`, which says what the other arguments are), the plan found laid out whole,
+    and its breaches.
+
+    Returns ``(found, xs, ys, breaches, expansions)``: ``found`` 0 (no plan within ``limit``; the
+    arrays empty), :data:`FOUND_GOAL` or :data:`FOUND_RESUME`; ``xs, ys`` the whole plan's cells
+    — the prefix, the moves found, and for a resumed plan the rest of ``fx, fy`` after the step it
+    resumes; ``breaches`` the plan's after the prefix (the search's count, or with ``rules``
+    off, counted along it: :func:`breaches_along`).
+    """
+    if course0 == _FREE:
+        eps = np.empty((0, 4), np.int32)
+    else:
+        eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
+    found, cells, k, npen, more, expansions = _search(
+        fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
+        rules, fx, fy, after, limit, tail_checks, penalty, weight2,
+    )  # fmt: skip
+    if not found:
+        return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions
+    m = cells.shape[0]
+    rest = fx.shape[0] - (k + 1) if found == FOUND_RESUME else 0
+    xs, ys = np.empty(t0 + 1 + m + rest, np.int64), np.empty(t0 + 1 + m + rest, np.int64)
+    xs[: t0 + 1], ys[: t0 + 1] = oxs[: t0 + 1], oys[: t0 + 1]
+    xs[t0 + 1 : t0 + 1 + m], ys[t0 + 1 : t0 + 1 + m] = cells[:, 0], cells[:, 1]
+    if rest:
+        xs[t0 + 1 + m :], ys[t0 + 1 + m :] = fx[k + 1 :], fy[k + 1 :]
+    if found == FOUND_RESUME:
+        return found, xs, ys, npen // penalty + more, expansions
+    if rules:
+        return found, xs, ys, npen // penalty, expansions
+    return found, xs, ys, breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps), expansions
+
+
+@njit(cache=True)
+def _search(  # type: ignore[no-untyped-def]
+    fleet, sizes, water, stay, me, t_static, start, goal, start_eps, last_visit, strict, rules, fx, fy, after,
+    limit, tail_checks, penalty, weight2,
+):  # fmt: skip
     """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
 
     Returns ``(found, cells, k, penalty, more, expansions)``: ``found`` 0 (no plan within

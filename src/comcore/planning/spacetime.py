@@ -282,36 +282,28 @@ class SpaceTimePlanner:
         rules: bool,
     ) -> tuple[Path, int] | None:
         """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search`."""
-        import numpy as np
-
-        from comcore.planning import search_kernel  # (numba: imported on the first search)
-        from comcore.planning.fleet_arrays import arrays_of, water_of
-
-        fleet = arrays_of(self.index, (self.grid.width, self.grid.height))
-        args, sizes = fleet.kernel_args(), fleet.kernel_sizes()
-        me = fleet.rank[self.exclude] if self.exclude is not None else -1
+        k = compiled.loops()  # (numba: imported on the first search)
+        search_kernel, fleet_arrays = k.search_kernel, k.fleet_arrays
         t0 = len(prefix) - 1
-        (sx, sy), course0 = prefix[-1], _FREE if course is None else int(course)
-        oxs, oys, ocourses = own.arrays()  # (`own.path` begins with the prefix)
-        if course is None:
-            eps = np.empty((0, 4), np.int32)
-        else:
-            eps = search_kernel.episodes_along(args, sizes, me, oxs, oys, ocourses, t0)
         if prefix[-1] == vessel.goal and self._goal_ok(vessel.goal, t0):
             return prefix, 0
+        fleet = fleet_arrays.arrays_of(self.index, (self.grid.width, self.grid.height))
+        oxs, oys, ocourses = own.arrays()  # (`own.path` begins with the prefix)
         fx, fy = (oxs, oys) if follow is own.path else xy_arrays(follow if follow is not None else ())
-        last_visit = float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0
-        found, cells, k, npen, more, expansions = search_kernel.search(
-            args,
-            sizes,
-            water_of(self.grid),
+        found, xs, ys, breaches, expansions = search_kernel.search(
+            fleet.kernel_args(),
+            fleet.kernel_sizes(),
+            fleet_arrays.water_of(self.grid),
             self.stay,
-            me,
+            fleet.rank[self.exclude] if self.exclude is not None else -1,
             self.t_static,
-            (sx, sy, course0, t0),
+            oxs,
+            oys,
+            ocourses,
+            t0,
+            _FREE if course is None else int(course),
             vessel.goal,
-            eps,
-            last_visit,
+            float(self.index.last_visit(vessel.goal, self.exclude)) if self.stay else -1.0,
             strict,
             rules,
             fx,
@@ -325,19 +317,8 @@ class SpaceTimePlanner:
         self.expansions += expansions
         if not found:
             return None
-        path = prefix + tuple(zip(*cells.T.tolist(), strict=True))  # (cells as tuples: zip makes them in C)
-        xs, ys = (oxs[: t0 + 1], cells[:, 0]), (oys[: t0 + 1], cells[:, 1])
-        if found == search_kernel.FOUND_RESUME:
-            assert follow is not None
-            path += follow[k + 1 :]
-            xs, ys = (*xs, fx[k + 1 :]), (*ys, fy[k + 1 :])
-        xs, ys = np.concatenate(xs), np.concatenate(ys)
+        path = prefix + tuple(zip(xs[t0 + 1 :].tolist(), ys[t0 + 1 :].tolist(), strict=True))  # (tuples made in C)
         path_arrays.note(path, xs, ys)  # (the index and the watch read them next)
-        if found == search_kernel.FOUND_RESUME:
-            return path, npen // PENALTY + more
-        if rules:
-            return path, npen // PENALTY
-        breaches = search_kernel.breaches_along(args, sizes, me, xs, ys, t0, course0, eps)
         return path, int(breaches)
 
     def _tail_clear(

@@ -23,6 +23,7 @@ from __future__ import annotations
 from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
+from comcore.planning import compiled
 from comcore.planning.path_arrays import xy_arrays
 
 __all__ = ["Track", "courses_of", "xy_arrays"]
@@ -64,8 +65,7 @@ class Track:
         """Take ``xs, ys`` (this path's cells as int64 arrays, a view of a fleet's arrays, say) and
         their ``courses`` (worked out from them if not given) as :meth:`arrays`."""
         if courses is None:
-            from comcore.planning import look_kernel  # (numba: imported on first use)
-
+            look_kernel = compiled.loops().look_kernel  # (numba: imported on first use)
             if self._courses is not None:
                 courses = look_kernel.course_array(self._courses)
             else:

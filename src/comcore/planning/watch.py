@@ -251,17 +251,13 @@ class ProblemWatch:
         """The pairs of ``v`` on track ``tr`` (hers in the index, or a trial) with a problem at steps
         ``first..last`` (see :meth:`update`), but those with the vessels of ``skip``, and each one's
         first problem as a row: :func:`look_kernel.vessel_problems` on the fleet arrays, one call."""
-        import numpy as np
-
-        from comcore.planning import look_kernel  # (numba: imported on first use)
-        from comcore.planning.fleet_arrays import arrays_of
-
-        fleet = arrays_of(self.index)
+        k = compiled.loops()  # (numba: imported on first use)
+        fleet = k.fleet_arrays.arrays_of(self.index)
         ids, rank = fleet.ids, fleet.rank
         skipped = [rank[w] for w in skip if w in rank]
-        partners, rows = look_kernel.vessel_problems(
+        partners, rows = k.look_kernel.vessel_problems(
             fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last,
-            np.array(skipped, np.int64),
+            k.np.array(skipped, k.np.int64),
         )  # fmt: skip
         for w, row in zip(partners.tolist(), rows.tolist(), strict=True):
             wid = ids[w]
@@ -343,14 +339,12 @@ def _in_range_steps_of(
 def _in_range_steps_compiled(
     index: FleetIndex, v: str, tr: Track, steps: range, found: dict[str, list[int]], skip: Set[str]
 ) -> dict[str, list[int]]:
-    from comcore.planning import search_kernel  # (numba: imported on first use)
-    from comcore.planning.fleet_arrays import arrays_of
-
     if not steps:
         return found
-    fleet = arrays_of(index)
+    k = compiled.loops()  # (numba: imported on first use)
+    fleet = k.fleet_arrays.arrays_of(index)
     xs, ys, _ = tr.arrays()
-    ws, ts = search_kernel.in_range(
+    ws, ts = k.search_kernel.in_range(
         fleet.kernel_args(),
         fleet.kernel_sizes(),
         index.stay,
@@ -373,10 +367,8 @@ def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tu
     """Every pair with a problem, and its first problem's row — the answers of
     :func:`in_range_steps` and :func:`first_problem`, from :mod:`.look_kernel` in three calls for
     the fleet. The tracks that had no arrays take views of the fleet's."""
-    from comcore.planning import look_kernel  # (numba: imported on first use)
-
     ids, (xs, ys, cs, offsets), (pa, pb, cuts, ts) = _fleet_in_range_compiled(tracks, stay)
-    rows = look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
+    rows = compiled.loops().look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
     for a, b, row in zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True):
         if row[0] != NO_PROBLEM:
             yield (ids[a], ids[b]), row
@@ -385,14 +377,11 @@ def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tu
 def _fleet_in_range_compiled(tracks: Mapping[str, Track], stay: bool):  # type: ignore[no-untyped-def]
     """``(ids, (xs, ys, courses, offsets), (pa, pb, cuts, ts))``: the fleet's plans laid end to end
     and :func:`look_kernel.fleet_in_range` on them (``in_range_steps``' answer, by rank)."""
-    import numpy as np
-
-    from comcore.planning import look_kernel  # (numba: imported on first use)
-    from comcore.planning.quick_checks import flat
-
+    k = compiled.loops()  # (numba: imported on first use)
+    np, look_kernel = k.np, k.look_kernel
     ids = sorted(tracks)
     fleet = [tracks[v] for v in ids]
-    xs, ys, offsets = flat([tr.path for tr in fleet])
+    xs, ys, offsets = k.quick_checks.flat([tr.path for tr in fleet])
     headings = np.array([-1 if tr.heading is None else int(tr.heading) for tr in fleet], np.int64)
     cs, bad = look_kernel.fleet_courses(xs, ys, offsets, headings)
     if bad.any():
@@ -567,14 +556,11 @@ def _episode_of_row(a: str, b: str, row: list[int]) -> Episode:
 
 
 def _pair_rows(ta: Track, tb: Track, steps: list[int], *, first_only: bool):  # type: ignore[no-untyped-def]
-    import numpy as np
-
-    from comcore.planning import search_kernel  # (numba: imported on first use)
-
+    k = compiled.loops()  # (numba: imported on first use)
     xa, ya, ca = ta.arrays()
     xb, yb, cb = tb.arrays()
-    return search_kernel.pair_problems(
-        xa, ya, ca, ta.end, xb, yb, cb, tb.end, ta.stay, np.asarray(steps, np.int64), first_only
+    return k.search_kernel.pair_problems(
+        xa, ya, ca, ta.end, xb, yb, cb, tb.end, ta.stay, k.np.asarray(steps, k.np.int64), first_only
     )
 
 
