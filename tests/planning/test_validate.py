@@ -67,10 +67,11 @@ def test_conflicts_under_at_goal():
 
 
 # -- the quick pass (quick_checks) against the loops ------------------------------------------
+import pytest  # noqa: E402
 from hypothesis import example, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from comcore.planning import validate  # noqa: E402
+from comcore.planning import compiled, validate  # noqa: E402
 
 from .strategies import walk  # noqa: E402
 
@@ -83,6 +84,7 @@ _plans = st.dictionaries(
 )
 
 
+@pytest.mark.parametrize("compiled_pass", [False, True], ids=["numpy", "compiled"])
 @settings(max_examples=500, deadline=None)
 @example({"a": ((0, 0), (2, 0), (3, 0))}, set(), {"a": Heading.E}, AtGoal.LEAVE, False, False, False)  # a jump alone
 @example({"a": ((0, 0), (1, 0), (2, 0)), "b": ((1, 0), (0, 0), (0, 1))}, set(), {}, AtGoal.LEAVE, False, False, False)
@@ -97,8 +99,10 @@ _plans = st.dictionaries(
     st.booleans(),
 )
 def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
-    plans, land, headings, at_goal, holds_allowed, report_holds, misplace_goal
+    compiled_pass, plans, land, headings, at_goal, holds_allowed, report_holds, misplace_goal
 ):
+    """The numpy passes (quick_checks), and the one compiled pass (quick_kernel) where the loops run
+    compiled, against the loops."""
     vessels = tuple(
         Vessel(v, p[0], (p[-1][0], p[-1][1] + 1) if misplace_goal and v == "a" else p[-1], headings.get(v))
         for v, p in sorted(plans.items())
@@ -114,10 +118,13 @@ def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
     saved = validate.QUICK_FROM, validate.QUICK_IMPORT_FROM
     try:
         validate.QUICK_FROM = validate.QUICK_IMPORT_FROM = 10**9  # the loops alone
-        plain = validate_plan(sc, plans, **kw)
+        with compiled.within(False):
+            plain = validate_plan(sc, plans, **kw)
         validate.QUICK_FROM = validate.QUICK_IMPORT_FROM = 0  # the quick pass first
-        quick = validate._quickly_valid(sc, plans, **kw)
-        both = validate_plan(sc, plans, **kw)
+        with compiled.within(compiled_pass):
+            assert compiled.on() == (compiled_pass and compiled.ENABLED)
+            quick = validate._quickly_valid(sc, plans, **kw)
+            both = validate_plan(sc, plans, **kw)
     finally:
         validate.QUICK_FROM, validate.QUICK_IMPORT_FROM = saved
     assert both == plain

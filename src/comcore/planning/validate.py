@@ -26,6 +26,7 @@ from comcore.model.conflict import ConflictKind, Path
 from comcore.model.geometry import HEADING_OF_DELTA, Heading
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.vessel import Vessel
+from comcore.planning import compiled
 from comcore.planning.conflicts import has_conflict, iter_conflicts
 
 __all__ = ["Violation", "validate_plan", "motion_violations"]
@@ -94,15 +95,21 @@ def _quickly_valid(
     reported_holds: Mapping[str, Iterable[int]] | None,
 ) -> bool:
     """``True`` when a large plan is seen to be valid by the vectorised passes of
-    :mod:`~comcore.planning.quick_checks` (``False``: small, or something to list — the loops below
-    then decide). Holds count as moves only with ``holds_allowed`` or when none are reported, so
-    that a reported hold is always checked against its step by the loops."""
+    :mod:`~comcore.planning.quick_checks`, or a plan of any size by the one compiled pass of
+    :mod:`~comcore.planning.quick_kernel` where the loops run compiled (:mod:`.compiled`);
+    ``False``: small, or something to list — the loops below then decide. Holds count as moves
+    only with ``holds_allowed`` or when none are reported, so that a reported hold is always
+    checked against its step by the loops."""
     vessels = sorted(scenario.vessels, key=lambda v: v.id)
     if len(paths) != len(vessels) or any(v.id not in paths for v in vessels):
         return False
     plans = [paths[v.id] for v in vessels]
-    cells = sum(map(len, plans))
-    if cells < QUICK_FROM or (cells < QUICK_IMPORT_FROM and "numpy" not in sys.modules) or not all(plans):
+    fast = compiled.on()  # (then one compiled pass, quicker than the loops at any size)
+    if not fast:
+        cells = sum(map(len, plans))
+        if cells < QUICK_FROM or (cells < QUICK_IMPORT_FROM and "numpy" not in sys.modules):
+            return False
+    if not all(plans):
         return False
     if any(tuple(p[0]) != v.start or tuple(p[-1]) != v.goal for v, p in zip(vessels, plans, strict=True)):
         return False
@@ -117,6 +124,10 @@ def _quickly_valid(
     import numpy as np
 
     headings = np.array([-1 if v.heading is None else int(v.heading) for v in vessels], np.int64)
+    if fast:
+        water = quick_checks.water_of(scenario.grid)
+        stay = scenario.at_goal is AtGoal.STAY
+        return bool(compiled.loops().quick_kernel.plan_clean(water, xs, ys, offsets, headings, holds_allowed, stay))
     if not quick_checks.cells_ok(scenario.grid, xs, ys):
         return False
     if not quick_checks.moves_ok(xs, ys, offsets, headings, holds=holds_allowed):

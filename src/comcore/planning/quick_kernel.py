@@ -1,0 +1,75 @@
+"""The quick checks of a whole plan (:mod:`.quick_checks`) compiled, in one pass: is it clean?
+
+:func:`~comcore.planning.validate.validate_plan` asks :func:`plan_clean` first when the loops
+run compiled (:mod:`.compiled`), whatever the plan's size: the numpy passes cost ~0.2 ms of
+set-up, so small plans went to the plain loops, and those cost ~2 µs a cell (the paper's ten
+vessels: 0.19 ms of a 4 ms solve). As with the numpy passes, ``True`` means checked clean;
+anything else sends the caller to its loops, the one definition of a valid plan (a property
+test holds the two together).
+
+Only built when numba is installed (the ``fast`` extra).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+__all__ = ["plan_clean"]
+
+
+@njit(cache=True)
+def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[no-untyped-def]
+    """Whether the plans laid end to end in ``xs, ys`` (plan ``r`` at ``offsets[r]:offsets[r + 1]``,
+    each at least one cell) keep to the water (``water[x, y]``, the grid's cells), keep the motion
+    rule (SPEC §1: every step a move to a 4-neighbour or, with ``holds``, a hold; no move the
+    reverse of the one before it, holds between them or not, nor of the initial heading
+    ``headings[r]``, ``-1`` for none), and share no cell at a step and swap no cells between two
+    steps (``stay``: a vessel on her goal from her arrival to the longest plan's end)."""
+    width, height = water.shape
+    for i in range(xs.shape[0]):
+        x, y = xs[i], ys[i]
+        if x < 0 or y < 0 or x >= width or y >= height or not water[x, y]:
+            return False
+    n = offsets.shape[0] - 1
+    longest = 0
+    for r in range(n):
+        lo, hi = offsets[r], offsets[r + 1]
+        longest = max(longest, hi - lo)
+        last = headings[r]
+        for i in range(lo + 1, hi):
+            dx, dy = xs[i] - xs[i - 1], ys[i] - ys[i - 1]
+            size = abs(dx) + abs(dy)
+            if size > 1:
+                return False
+            if size == 0:
+                if not holds:
+                    return False
+                continue
+            h = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+            if last >= 0 and (h - last) % 4 == 2:
+                return False
+            last = h
+    # Each vessel-step's (step, cell), and each move's (step, edge): a repeat is a conflict (two
+    # moves along one edge between the same steps are a swap, or two vessels in one cell before).
+    cells = width * height
+    taken = np.empty(n * longest if stay else xs.shape[0], np.int64)
+    edges = np.empty(xs.shape[0], np.int64)
+    m = e = 0
+    for r in range(n):
+        lo, hi = offsets[r], offsets[r + 1]
+        for t in range(longest if stay else hi - lo):
+            i = lo + min(t, hi - lo - 1)
+            c = ys[i] * width + xs[i]
+            taken[m] = t * cells + c
+            m += 1
+            if t < hi - lo - 1 and (xs[i + 1] != xs[i] or ys[i + 1] != ys[i]):
+                d = ys[i + 1] * width + xs[i + 1]
+                edges[e] = (t * cells + min(c, d)) * 2 + (xs[i + 1] == xs[i])  # (the edge: its lower cell, which way)
+                e += 1
+    for keys, k in ((taken, m), (edges, e)):
+        ordered = np.sort(keys[:k])
+        for j in range(1, k):
+            if ordered[j] == ordered[j - 1]:
+                return False
+    return True
