@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, _GONE, _at, _cell_at, in_range, pair_problems
+from comcore.planning.search_kernel import _CQ, _GONE, BREACH, SWAP, _at, _cell_at, in_range, pair_problems
 
 __all__ = [
     "BAD_MOVE",
@@ -35,6 +35,7 @@ __all__ = [
     "fleet_courses",
     "fleet_first_problems",
     "fleet_in_range",
+    "trial_first_problem",
     "vessel_problems",
 ]
 
@@ -250,6 +251,76 @@ def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last,
             rows[n] = found[0]
             n += 1
     return partners[:n], rows[:n]
+
+
+@njit(cache=True)
+def trial_first_problem(  # type: ignore[no-untyped-def]
+    fleet, sizes, stay, movers, txs, tys, tcs, offsets, lasts, mover_certified, certified
+):
+    """``ProblemWatch.earliest_if``'s look at a trial, in one call: the first problem, in the
+    fleet-wide order (``watch._row_order``'s), among the pairs of the vessels that move (ranks
+    ``movers``, ascending; mover ``k``'s trial plan at ``offsets[k]:offsets[k + 1]`` of ``txs, tys,
+    tcs``, judged on her steps up to ``lasts[k]``) — with each vessel that does not move (as
+    :func:`vessel_problems` finds them; not with the ``certified`` ranks if she is certified too)
+    and with each other mover after her (not if both are certified), on her steps.
+
+    Returns ``(found, a, b, row)``: whether there is one, its pair's ranks ``a < b``, and its row
+    (``pair_problems``')."""
+    xs, ys, ends = fleet[0], fleet[1], fleet[3]
+    n_movers = movers.shape[0]
+    zero = np.int64(0)
+    best = (zero, zero, zero, zero, zero, zero)
+    best_row = np.zeros(6, np.int64)
+    found = False
+    for k in range(n_movers):
+        me, lo, hi = movers[k], offsets[k], offsets[k + 1]
+        oxs, oys, ocs, own_end = txs[lo:hi], tys[lo:hi], tcs[lo:hi], hi - lo - 1
+        skip = np.concatenate((movers, certified)) if mover_certified[k] else movers
+        partners, rows = vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, 0, lasts[k], skip)
+        for i in range(partners.shape[0]):
+            w, t = partners[i], rows[i, 1]
+            if w < me:
+                ax, ay = _cell_at(xs, ys, ends, stay, w, t)
+                key = _order_of(rows[i, 0], t, ax, ay, w, me)
+            else:
+                ax, ay = _at(oxs, oys, own_end, stay, t)
+                key = _order_of(rows[i, 0], t, ax, ay, me, w)
+            if not found or key < best:
+                found, best = True, key
+                best_row[:] = rows[i]
+        for j in range(k + 1, n_movers):
+            if mover_certified[k] and mover_certified[j]:
+                continue
+            lo2, hi2 = offsets[j], offsets[j + 1]
+            pxs, pys, pcs, p_end = txs[lo2:hi2], tys[lo2:hi2], tcs[lo2:hi2], hi2 - lo2 - 1
+            steps = np.empty(lasts[k] + 1, np.int64)
+            m = 0
+            for t in range(lasts[k] + 1):
+                cx, cy = _at(oxs, oys, own_end, stay, t)
+                dx, dy = _at(pxs, pys, p_end, stay, t)
+                if cx != _GONE and dx != _GONE and -_CQ <= cx - dx <= _CQ and -_CQ <= cy - dy <= _CQ:
+                    steps[m] = t
+                    m += 1
+            if m == 0:
+                continue
+            out = pair_problems(oxs, oys, ocs, own_end, pxs, pys, pcs, p_end, stay, steps[:m], True)
+            if out.shape[0]:
+                ax, ay = _at(oxs, oys, own_end, stay, out[0, 1])
+                key = _order_of(out[0, 0], out[0, 1], ax, ay, me, movers[j])
+                if not found or key < best:
+                    found, best = True, key
+                    best_row[:] = out[0]
+    return found, best[4], best[5], best_row
+
+
+@njit(cache=True, inline="always")
+def _order_of(kind, t, ax, ay, a, b):  # type: ignore[no-untyped-def]
+    """``watch._row_order`` of a row of pair ``a < b`` (ranks: in id order), ``a`` in ``(ax, ay)`` at
+    its step ``t``, as six integers: a breach has no cell (it is never compared with a conflict's)."""
+    i64 = np.int64
+    if kind == BREACH:
+        return (i64(2 * t), i64(1), i64(0), i64(0), i64(a), i64(b))
+    return (i64(2 * t + (kind == SWAP)), i64(0), i64(ax), i64(ay), i64(a), i64(b))
 
 
 @njit(cache=True, inline="always")

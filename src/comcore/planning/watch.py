@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping, Set
 from heapq import heapify, heappop, heappush
-from operator import itemgetter
+from itertools import accumulate
 
 from comcore.model.conflict import Conflict
 from comcore.model.geometry import Cell
@@ -150,16 +150,16 @@ class ProblemWatch:
         last_step = until // 2
         tracks = index.tracks
         movers = sorted(changed)
-        rows: list[tuple[tuple, str, str, Track, list[int]]] = []  # type: ignore[type-arg]
+        if movers and compiled.on() and all(v in tracks for v in movers):  # (the loops below, in one call)
+            problem = self._trial_compiled(changed, movers, certified, last_step)
+            if problem is not None:
+                found.append(problem)
+            movers = []
         for i, v in enumerate(movers):
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
             window = range(min(last, last_step) + 1)
-            if compiled.on() and v in tracks:  # the others as they are: scanned and judged in one call
-                steps: dict[str, list[int]] = {}
-                rows.extend(self._trial_rows(v, tr, window.stop - 1, changed, certified))
-            else:
-                steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)
+            steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
             for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
                 if c is None:
@@ -176,27 +176,34 @@ class ProblemWatch:
                 problem = first_problem(a, b, ta, tb, ts)
                 if problem is not None:
                     found.append(problem)
-        if rows:  # (the compiled rows: only the first made a problem)
-            order, a, b, ta, row = min(rows, key=itemgetter(0))
-            problem = _problem_of_row(a, b, ta, changed.get(b) or tracks[b], row)
-            assert problem is not None
-            found.append(problem)
         if not found:
             return None
         best = min(found, key=_order)
         return best if best.key[0] <= until else None
 
-    def _trial_rows(
-        self, v: str, tr: Track, last: int, changed: Mapping[str, Track], certified: Set[str]
-    ) -> Iterator[tuple[tuple, str, str, Track, list[int]]]:  # type: ignore[type-arg]
-        """For :meth:`earliest_if`: the first problems up to step ``last`` of ``v`` on the trial track
-        ``tr`` with the vessels not in ``changed`` (nor, if she is certified, in ``certified``):
-        ``(order, a, b, a's track, row)``."""
-        skip = set(changed) | (certified if v in certified else set())
-        tracks = self.index.tracks
-        for (a, b), row in self._rows_of(v, tr, 0, last, skip):
-            ta = tr if a == v else tracks[a]
-            yield _row_order(a, b, ta, row), a, b, ta, row
+    def _trial_compiled(
+        self, changed: Mapping[str, Track], movers: list[str], certified: Set[str], last_step: int
+    ) -> Problem | None:
+        """For :meth:`earliest_if`: the first problem of the changed vessels' pairs on their trial
+        tracks up to ``last_step`` — the loops below, in one call (:func:`look_kernel.trial_first_problem`)."""
+        k = compiled.loops()  # (numba: imported on first use)
+        np, index = k.np, self.index
+        fleet = k.fleet_arrays.arrays_of(index)
+        trials = [changed[v] for v in movers]
+        arrays = [tr.arrays() for tr in trials]
+        xs, ys, cs = (np.concatenate([a[i] for a in arrays]) for i in range(3))
+        offsets = np.array([0, *accumulate(tr.end + 1 for tr in trials)], np.int64)
+        lasts = [min(max(index.horizon, tr.end + 1) if index.stay else tr.end, last_step) for tr in trials]
+        found, a, b, row = k.look_kernel.trial_first_problem(
+            fleet.kernel_args(), fleet.kernel_sizes(), index.stay, np.array([fleet.rank[v] for v in movers], np.int64),
+            xs, ys, cs, offsets, np.array(lasts, np.int64), np.array([v in certified for v in movers], np.bool_),
+            np.array(sorted(fleet.rank[v] for v in certified if v in fleet.rank), np.int64),
+        )  # fmt: skip
+        if not found:
+            return None
+        ida, idb = fleet.ids[a], fleet.ids[b]
+        tracks = index.tracks
+        return _problem_of_row(ida, idb, changed.get(ida) or tracks[ida], changed.get(idb) or tracks[idb], row.tolist())
 
     def pairs(self) -> list[tuple[Pair, list[int]]]:
         """Every pair that comes within range in the index's plans now, with its in-range steps, in
