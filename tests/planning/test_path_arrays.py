@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -67,20 +68,26 @@ def test_paths_laid_end_to_end_are_the_same_noted_or_not(paths_and_noted):
     assert (xs.tolist(), ys.tolist()) == ([x for x, _ in plain], [y for _, y in plain])
 
 
+@pytest.mark.parametrize("spliced_from", [0, 10**9], ids=["spliced", "laid-out"])
 @settings(max_examples=200, deadline=None)
 @given(walks(12), st.integers(0, 13), st.integers(0, 4), walks(4), st.booleans())
-def test_a_spliced_plan_is_noted_from_the_plan_it_changes(before, start, length, inserted, noted):
-    """Only if the plan it changes is noted; its arrays are its own cells either way."""
+def test_a_spliced_plan_is_noted_from_the_plan_it_changes(spliced_from, before, start, length, inserted, noted):
+    """Only if the plan it changes is noted; its arrays are its own cells either way — spliced from
+    the arrays before, or laid out whole (a short plan: ``SPLICED_FROM``)."""
     start = min(start, len(before))
     splice = Splice("v", start, before[start : start + length], inserted)
     after = splice.apply(before)
-    with kept():
-        if noted:
-            note(before, *_noted_arrays(before))
-        note_splice(before, start, start + len(splice.removed), inserted, after)
-        got = path_arrays._noted(after)
-        assert (got is not None) == noted
-        xs, ys = xy_arrays(after)
+    saved, path_arrays.SPLICED_FROM = path_arrays.SPLICED_FROM, spliced_from
+    try:
+        with kept():
+            if noted:
+                note(before, *_noted_arrays(before))
+            note_splice(before, start, start + len(splice.removed), inserted, after)
+            got = path_arrays._noted(after)
+            assert (got is not None) == noted
+            xs, ys = xy_arrays(after)
+    finally:
+        path_arrays.SPLICED_FROM = saved
     assert (xs.tolist(), ys.tolist()) == ([x for x, _ in after], [y for _, y in after])
 
 

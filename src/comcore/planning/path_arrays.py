@@ -30,6 +30,10 @@ __all__ = ["kept", "note", "note_splice", "forget", "xy_arrays", "flat_arrays", 
 #: The notes hold at most this many cells in all (a path counts its length): beyond, the oldest go.
 MOST_CELLS = 1 << 21
 
+#: A spliced plan of fewer cells than this is laid out whole rather than spliced from the arrays of
+#: the plan before (measured: 16 cells 8.9 against 14.5 µs, 64 cells 17.1 against 14.9 µs).
+SPLICED_FROM = 48
+
 _notes: dict[int, tuple[Path, Any, Any]] = {}  # id(path) -> (path, xs, ys), oldest first
 _cells = 0
 
@@ -69,6 +73,9 @@ def note_splice(before: Path, start: int, end: int, inserted: Path, after: Path)
     ``before``'s, if those are noted (a plan the paper's manoeuvre changes is mostly a kernel's)."""
     found = _noted(before) if kept.depth else None
     if found is None or _noted(after) is not None:  # (a whole plan replaced: `after` is the kernel's)
+        return
+    if len(after) < SPLICED_FROM:
+        note(after, *_laid_out((after,)))
         return
     import numpy as np
 

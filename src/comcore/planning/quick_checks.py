@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import lru_cache
+from itertools import accumulate
 
 import numpy as np
 
@@ -28,8 +29,11 @@ __all__ = ["flat", "water_of", "cells_ok", "moves_ok", "any_conflict"]
 def flat(paths: Sequence[Path]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(xs, ys, offsets)`` of ``paths`` laid end to end (contiguous int64: what the compiled
     loops read too)."""
-    offsets = np.zeros(len(paths) + 1, np.int64)
-    np.cumsum(np.fromiter(map(len, paths), np.int64, len(paths)), out=offsets[1:])
+    if len(paths) < 256:  # (numpy's calls cost more than the Python sum for a small fleet: 10 plans 17 → 4.5 µs)
+        offsets = np.array([0, *accumulate(map(len, paths))], np.int64)
+    else:
+        offsets = np.zeros(len(paths) + 1, np.int64)
+        np.cumsum(np.fromiter(map(len, paths), np.int64, len(paths)), out=offsets[1:])
     xs, ys = flat_arrays(paths)  # (the arrays a compiled search noted with its paths, if it did)
     return xs, ys, offsets
 
