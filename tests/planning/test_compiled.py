@@ -433,6 +433,24 @@ def test_a_whole_solve_is_the_same_compiled(scenario):
     assert fast == python
 
 
+def test_a_pairs_solution_list_runs_in_python_with_its_searches_compiled(monkeypatch):
+    """Two vessels: the list's watch and index in Python (``solver.COMPILED_FROM``), the space-time
+    searches of its replans compiled — the same solve as all in Python."""
+    searches, search = [], search_kernel.search
+    monkeypatch.setattr(search_kernel, "search", lambda *a: searches.append(1) or search(*a))
+    with compiled(True):
+        for seed in range(40):  # (the first pair whose solve replans a vessel)
+            scenario = transit_scene(seed, width=32, height=32, vessels=2)
+            searches.clear()
+            fast = _fingerprint(solve(scenario))
+            if searches:
+                break
+    assert searches
+    with compiled(False):
+        python = _fingerprint(solve(scenario))
+    assert fast == python
+
+
 def test_a_block_can_run_in_python_and_the_switch_comes_back():
     with compiled(True):
         assert compiled_switch.on()

@@ -74,9 +74,13 @@ class Work:
     short), so a solve that reaches the limit is unresolved, and one that does not is exactly
     the unlimited solve."""
 
-    def __init__(self, limit: int | None = None) -> None:
+    def __init__(self, limit: int | None = None, *, compiled_searches: bool = False) -> None:
         self.limit = limit
         self.spent = 0
+        #: Run the searches compiled even where the rest of the solution list runs in Python (a
+        #: pair's, :data:`~comcore.planning.solver.COMPILED_FROM`): a pair's replan searched in Python
+        #: cost more than the fleet arrays it needs (transit on 32×32 with one replan: 0.81 → 0.59 ms).
+        self.compiled_searches = compiled_searches
 
     @property
     def out(self) -> bool:
@@ -90,17 +94,28 @@ class Work:
             left = max(0, self.limit - self.spent)
             budget = left if budget is None else min(budget, left)
         before = planner.expansions
-        found = planner.plan(vessel, prefix, budget=budget, **kw)
+        if self.compiled_searches:
+            with compiled.within(True):
+                found = planner.plan(vessel, prefix, budget=budget, **kw)
+        else:
+            found = planner.plan(vessel, prefix, budget=budget, **kw)
         self.spent += planner.expansions - before
         return found
 
 
 def repair(
-    scenario: Scenario, initial: Mapping[str, Path], max_iterations: int, max_expansions: int | None = None
+    scenario: Scenario,
+    initial: Mapping[str, Path],
+    max_iterations: int,
+    max_expansions: int | None = None,
+    *,
+    compiled_searches: bool = False,
 ) -> Outcome:
     """Run the extended solution list from the phase-1 paths; its searches may spend at most
-    ``max_expansions`` expansions in all (``None``: no limit), else the plan is left unresolved."""
-    work = Work(max_expansions)
+    ``max_expansions`` expansions in all (``None``: no limit), else the plan is left unresolved.
+    With ``compiled_searches`` the space-time searches run compiled whatever the rest does
+    (:class:`Work`)."""
+    work = Work(max_expansions, compiled_searches=compiled_searches)
     vessels = {v.id: v for v in scenario.vessels}
     paths = dict(initial)
     certified: set[str] = set()

@@ -45,7 +45,8 @@ def default_max_iterations(n_vessels: int) -> int:
 METHODS = ("comcore", "paper")
 #: The solution list runs its loops compiled (when they are: :mod:`~comcore.planning.compiled`) for
 #: fleets of this many vessels or more; a pair of vessels is quicker in Python, where setting up
-#: the arrays costs more than the few searches and judgements save (measured: docs/bench.md).
+#: the arrays costs more than the few judgements save (measured: docs/bench.md) — but for its
+#: space-time searches, which run compiled whenever the loops do (``repair(compiled_searches=...)``).
 COMPILED_FROM = 3
 
 
@@ -93,8 +94,9 @@ def _solve(
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
     if method == "comcore":
-        with compiled.within(compiled.on() and len(scenario.vessels) >= COMPILED_FROM):
-            out = repair(scenario, initial, bound, max_expansions)
+        loops = compiled.on()  # (a pair's solution list runs in Python, its searches compiled)
+        with compiled.within(loops and len(scenario.vessels) >= COMPILED_FROM):
+            out = repair(scenario, initial, bound, max_expansions, compiled_searches=loops)
         t2 = time.perf_counter()
         return _finish(
             scenario,
