@@ -94,9 +94,10 @@ def _solve(
     t1 = time.perf_counter()
     bound = default_max_iterations(len(scenario.vessels)) if max_iterations is None else max_iterations
     if method == "comcore":
-        loops = compiled.on()  # (a pair's solution list runs in Python, its searches compiled)
-        with compiled.within(loops and len(scenario.vessels) >= COMPILED_FROM):
-            out = repair(scenario, initial, bound, max_expansions, compiled_searches=loops)
+        loops = compiled.on()
+        whole = loops and len(scenario.vessels) >= COMPILED_FROM
+        with compiled.within(whole):  # (a pair's solution list in Python, but its searches compiled)
+            out = repair(scenario, initial, bound, max_expansions, compiled_searches=loops and not whole)
         t2 = time.perf_counter()
         return _finish(
             scenario,
