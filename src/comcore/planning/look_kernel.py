@@ -298,7 +298,7 @@ def trial_first_problem(  # type: ignore[no-untyped-def]
             for t in range(lasts[k] + 1):
                 cx, cy = _at(oxs, oys, own_end, stay, t)
                 dx, dy = _at(pxs, pys, p_end, stay, t)
-                if cx != _GONE and dx != _GONE and -_CQ <= cx - dx <= _CQ and -_CQ <= cy - dy <= _CQ:
+                if _close(cx, cy, dx, dy):
                     steps[m] = t
                     m += 1
             if m == 0:
@@ -329,6 +329,12 @@ def _within(oxs, oys, own_end, xs, ys, ends, stay, b, t):  # type: ignore[no-unt
     range at step ``t``."""
     ax, ay = _at(oxs, oys, own_end, stay, t)
     bx, by = _cell_at(xs, ys, ends, stay, b, t)
+    return _close(ax, ay, bx, by)
+
+
+@njit(cache=True, inline="always")
+def _close(ax, ay, bx, by):  # type: ignore[no-untyped-def]
+    """Whether two vessels at these cells (``_GONE``: left) are both there and within close-quarters range."""
     return ax != _GONE and bx != _GONE and -_CQ <= ax - bx <= _CQ and -_CQ <= ay - by <= _CQ
 
 

@@ -15,6 +15,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from comcore.planning.search_kernel import heading_of
+
 __all__ = ["plan_clean"]
 
 
@@ -46,7 +48,7 @@ def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[n
                 if not holds:
                     return False
                 continue
-            h = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+            h = heading_of(dx, dy)
             if last >= 0 and (h - last) % 4 == 2:
                 return False
             last = h

@@ -28,6 +28,7 @@ searches. The whole loop is therefore bounded by ``max_iterations + n + 1`` node
 from __future__ import annotations
 
 from collections.abc import Mapping
+from contextlib import nullcontext
 from dataclasses import dataclass
 from itertools import compress
 from operator import ne
@@ -94,10 +95,7 @@ class Work:
             left = max(0, self.limit - self.spent)
             budget = left if budget is None else min(budget, left)
         before = planner.expansions
-        if self.compiled_searches:
-            with compiled.within(True):
-                found = planner.plan(vessel, prefix, budget=budget, **kw)
-        else:
+        with compiled.within(True) if self.compiled_searches else nullcontext():
             found = planner.plan(vessel, prefix, budget=budget, **kw)
         self.spent += planner.expansions - before
         return found

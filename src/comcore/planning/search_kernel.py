@@ -88,6 +88,12 @@ def _cell_at(xs, ys, ends, stay, r, t):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True, inline="always")
+def heading_of(dx, dy):  # type: ignore[no-untyped-def]
+    """The heading of a move by ``(dx, dy)`` to a 4-neighbour (N 0, E 1, S 2, W 3; ``HEADING_OF_DELTA``)."""
+    return 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+
+
+@njit(cache=True, inline="always")
 def _at(xs, ys, end, stay, t):  # type: ignore[no-untyped-def]
     """:func:`_cell_at` for one plan's own arrays (a row of the fleet's would be a slice per call in
     the search's hot path, so the rule is written for both)."""
@@ -277,8 +283,7 @@ def _tail_clear(fleet, sizes, stay, me, eps, x, y, h, t, fx, fy, k0, goal_ok_aft
         if nx == x and ny == y:
             nh = h
         else:
-            dx, dy = nx - x, ny - y
-            nh = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+            nh = heading_of(nx - x, ny - y)
             if h != _FREE and nh != h and nh != (h + 1) % 4 and nh != (h + 3) % 4:
                 return 0, j  # would turn back on the new course
         if _occupied(fleet, sizes, stay, me, nx, ny, t + 1):
@@ -771,8 +776,7 @@ def breaches_along(fleet, sizes, me, pxs, pys, t0, course, eps):  # type: ignore
     for t in range(t0 + 1, pxs.shape[0]):
         x, y, nx, ny = pxs[t - 1], pys[t - 1], pxs[t], pys[t]
         if nx != x or ny != y:
-            dx, dy = nx - x, ny - y
-            course = 0 if dy == 1 else (1 if dx == 1 else (2 if dy == -1 else 3))
+            course = heading_of(nx - x, ny - y)
         elif course == _FREE:
             continue
         e0, top = _rewound(pool, e0, n_eps, top, near.shape[0])

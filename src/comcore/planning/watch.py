@@ -150,11 +150,25 @@ class ProblemWatch:
         last_step = until // 2
         tracks = index.tracks
         movers = sorted(changed)
-        if movers and compiled.on() and all(v in tracks for v in movers):  # (the loops below, in one call)
+        if movers and compiled.on() and all(v in tracks for v in movers):
             problem = self._trial_compiled(changed, movers, certified, last_step)
             if problem is not None:
                 found.append(problem)
-            movers = []
+        else:
+            found.extend(self._trial_python(changed, movers, certified, last_step))
+        if not found:
+            return None
+        best = min(found, key=_order)
+        return best if best.key[0] <= until else None
+
+    def _trial_python(
+        self, changed: Mapping[str, Track], movers: list[str], certified: Set[str], last_step: int
+    ) -> Iterator[Problem]:
+        """For :meth:`earliest_if`: each pair's first problem of the changed vessels (``movers``, in
+        order) on their trial tracks up to ``last_step`` — with the others as they are, and with each
+        other as they would be (not two certified ones)."""
+        index = self.index
+        tracks = index.tracks
         for i, v in enumerate(movers):
             tr = changed[v]
             last = max(index.horizon, tr.end + 1) if index.stay else tr.end
@@ -172,20 +186,15 @@ class ProblemWatch:
                 if v in certified and w in certified:
                     continue
                 a, b = (v, w) if v < w else (w, v)
-                ta, tb = (changed.get(a) or tracks[a]), (changed.get(b) or tracks[b])
-                problem = first_problem(a, b, ta, tb, ts)
+                problem = first_problem(a, b, changed.get(a) or tracks[a], changed.get(b) or tracks[b], ts)
                 if problem is not None:
-                    found.append(problem)
-        if not found:
-            return None
-        best = min(found, key=_order)
-        return best if best.key[0] <= until else None
+                    yield problem
 
     def _trial_compiled(
         self, changed: Mapping[str, Track], movers: list[str], certified: Set[str], last_step: int
     ) -> Problem | None:
-        """For :meth:`earliest_if`: the first problem of the changed vessels' pairs on their trial
-        tracks up to ``last_step`` — the loops below, in one call (:func:`look_kernel.trial_first_problem`)."""
+        """For :meth:`earliest_if`: the first problem of the pairs :meth:`_trial_python` judges, in one
+        compiled call (:func:`look_kernel.trial_first_problem`)."""
         k = compiled.loops()  # (numba: imported on first use)
         np, index = k.np, self.index
         fleet = k.fleet_arrays.arrays_of(index)
