@@ -6,6 +6,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from comcore.model import AtGoal, Heading
+from comcore.planning import compiled
 from comcore.planning.close_quarters import judge_plan
 from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.occupancy import FleetIndex
@@ -17,6 +18,10 @@ from .strategies import walks
 IDS = ("a", "b", "c", "d", "e")
 paths = walks(8)
 fleets = st.dictionaries(st.sampled_from(IDS), paths, min_size=2, max_size=5)
+#: The watch's modes: its loops compiled (the suite's default, with numba), in Python reading the
+#: index's per-step tables, in Python reading the other plans directly (an index without tables:
+#: a pair whose searches run compiled).
+MODES = ("compiled", "python", "direct")
 
 
 def headings(fleet):
@@ -46,13 +51,19 @@ def test_watch_equals_the_sweep(fleet, certified, at_goal):
     st.lists(st.tuples(st.sampled_from(IDS), paths, st.integers(0, 8)), min_size=1, max_size=4),
     st.sampled_from(list(AtGoal)),
     st.booleans(),
+    st.sampled_from(MODES),
 )
-def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal, with_old):
+def test_watch_kept_up_to_date_equals_a_fresh_sweep(fleet, changes, at_goal, with_old, mode):
     """The pairs' problems kept change by change are those of a watch started on the plans now —
     also when told the plan replaced (then only the rest from the first step that changed is
     scanned, and a pair's problem before it kept). A change keeps a prefix of the old plan of
-    some length, as a replan does."""
-    index = FleetIndex(at_goal, headings(fleet), fleet)
+    some length, as a replan does. In each of the watch's modes (:data:`MODES`)."""
+    with compiled.within(mode == "compiled"):
+        _kept_up_to_date(fleet, changes, at_goal, with_old, tables=False if mode == "direct" else None)
+
+
+def _kept_up_to_date(fleet, changes, at_goal, with_old, *, tables):
+    index = FleetIndex(at_goal, headings(fleet), fleet, tables=tables)
     watch = ProblemWatch(index)
     current = dict(fleet)
     for vid, rest, keep in changes:
@@ -137,20 +148,22 @@ def test_vectorised_conflict_test_agrees_with_the_scan(fleet, at_goal, vectorise
     st.sets(st.sampled_from(IDS)),
     st.integers(min_value=0, max_value=20),
     st.sampled_from(list(AtGoal)),
+    st.sampled_from(MODES),
 )
-def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified, until, at_goal):
+def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified, until, at_goal, mode):
     """`earliest_if` answers what entering the change and asking `earliest` would (up to `until`),
-    and leaves the watch as it was."""
+    and leaves the watch as it was (in each of the watch's modes, :data:`MODES`)."""
     from comcore.planning.tracks import Track
 
     trial = {v: p for v, p in trial.items() if v in fleet and v not in certified}
     assume(trial)
     assume(certified_pairs_conflict_free(fleet, at_goal, certified))
-    index = FleetIndex(at_goal, headings(fleet), fleet)
-    watch = ProblemWatch(index)
-    before = watch.earliest(certified)
-    changed = {v: Track(p, headings(fleet)[v], at_goal) for v, p in trial.items()}
-    answer = watch.earliest_if(changed, certified, until)
+    with compiled.within(mode == "compiled"):
+        index = FleetIndex(at_goal, headings(fleet), fleet, tables=False if mode == "direct" else None)
+        watch = ProblemWatch(index)
+        before = watch.earliest(certified)
+        changed = {v: Track(p, headings(fleet)[v], at_goal) for v, p in trial.items()}
+        answer = watch.earliest_if(changed, certified, until)
     assert watch.earliest(certified) == before  # nothing entered
     entered = ProblemWatch(FleetIndex(at_goal, headings(fleet), {**fleet, **trial}))
     expected = entered.earliest(certified)

@@ -74,34 +74,27 @@ class FleetArrays:
     def _build(self) -> None:
         index = self.index
         index.dirty.clear()
-        # Every plan end to end, by rank (one compiled pass each for the box and the entries: a
-        # call per vessel cost ten times more on a small fleet).
+        # Every plan end to end, by rank, then the box, the zones and every array made and entered in
+        # one compiled call (ten numpy allocations and three calls from Python cost a small fleet's
+        # replan more than its search: a pair on 32 × 32, ~100 µs).
         ids = sorted(index.tracks)
         arrays = [index.tracks[v].arrays() for v in ids]
-        flat = [np.concatenate([a[k] for a in arrays]) if arrays else np.empty(0, np.int64) for k in range(3)]
-        lengths = [len(a[0]) for a in arrays]
-        offsets = np.array([0, *accumulate(lengths)], np.int64)
-        x1, y1 = self.x0 + self.width, self.y0 + self.height
-        # Zones for every cell of the plans (a plan off the grid too).
-        self.x0, self.y0, x1, y1 = _box(flat[0], flat[1], self.x0, self.y0, x1, y1)
+        if arrays:
+            flat = [np.concatenate([a[k] for a in arrays]) for k in range(3)]
+        else:
+            flat = [np.empty(0, np.int64), np.empty(0, np.int64), np.empty(0, np.int8)]
+        offsets = np.array([0, *accumulate(tr.end + 1 for tr in map(index.tracks.__getitem__, ids))], np.int64)
+        ranks = np.array([self.rank[v] for v in ids], np.int64)
+        box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
+        made = _made(
+            *flat, offsets, ranks, len(self.ids), *box, index.horizon, self.stay, MIN_SHIFT, ZONES_PER_VESSEL
+        )  # fmt: skip
+        self.xs, self.ys, self.courses, self.ends, self.next, self.head = made[:6]
+        self.x0, self.y0, x1, y1, self.shift, self.zones_x, self.zones, self.cap = made[6:]
         self.width, self.height = x1 - self.x0, y1 - self.y0
-        self.shift = shift = zone_shift(self.width, self.height, len(self.ids), MIN_SHIFT)
-        self.zones_x = ((self.width - 1) >> shift) + 1
-        self.zones = self.zones_x * (((self.height - 1) >> shift) + 1)
-        n = len(self.ids)
-        longest = max(lengths, default=1)
-        self.cap = cap = max(index.horizon + 1, longest) * 3 // 2 + 8
-        self.xs = np.zeros((n, cap), np.int32)
-        self.ys = np.zeros((n, cap), np.int32)
         # The same, flat: an entry's cell, read by its number (entry r * cap + t: row r, step t).
         self.entry_xs, self.entry_ys = self.xs.reshape(-1), self.ys.reshape(-1)
-        self.courses = np.full((n, cap), -1, np.int8)
-        self.ends = np.full(n, -1, np.int32)
-        self.next = np.full(n * cap, -1, np.int32)
-        self.head = np.full(cap * self.zones, -1, np.int32)
         self.horizon = index.horizon
-        ranks = np.array([self.rank[v] for v in ids], np.int64)
-        _enter_all(self.kernel_args(), self.kernel_sizes(), *flat, offsets, ranks, self.stay)
 
     def sync(self) -> None:
         """Bring the arrays in step with the index: re-enter the vessels it changed."""
@@ -174,12 +167,31 @@ def _link_steps(fleet, sizes, r, first, last, add):  # type: ignore[no-untyped-d
 
 
 @njit(cache=True)
-def _enter_all(fleet, sizes, xs, ys, courses, offsets, ranks, stay):  # type: ignore[no-untyped-def]
-    """Enter plan ``k`` (cells ``offsets[k]:offsets[k + 1]`` of ``xs, ys, courses``) as vessel
-    ``ranks[k]``, in order: its cells, courses and last step, then its entries up to the horizon
-    (under ``leave``, up to its last step)."""
+def _made(xs, ys, courses, offsets, ranks, n, x0, y0, x1, y1, horizon, stay, least, per_vessel):  # type: ignore[no-untyped-def]
+    """The arrays of :meth:`FleetArrays._build` for ``n`` vessels, made and filled: the box
+    ``x0 <= x < x1``, ``y0 <= y < y1`` grown to hold every cell, its zones (:func:`zone_shift`),
+    rows for ``horizon`` steps and half again, and plan ``k`` (cells ``offsets[k]:offsets[k + 1]``
+    of ``xs, ys, courses``) entered as vessel ``ranks[k]``, in order: its cells, courses and last
+    step, then its entries up to the horizon (under ``leave``, up to its last step). Returns the
+    six arrays of :meth:`FleetArrays.kernel_args` (the flat views made by the caller) and
+    ``x0, y0, x1, y1, shift, zones_x, zones, cap``."""
+    x0, y0, x1, y1 = _box(xs, ys, x0, y0, x1, y1)
+    width, height = x1 - x0, y1 - y0
+    shift = zone_shift(width, height, n, least, per_vessel)
+    zones_x = ((width - 1) >> shift) + 1
+    zones = zones_x * (((height - 1) >> shift) + 1)
+    longest = 1
+    for k in range(ranks.shape[0]):
+        longest = max(longest, offsets[k + 1] - offsets[k])
+    cap = max(horizon + 1, longest) * 3 // 2 + 8
+    fxs = np.zeros((n, cap), np.int32)
+    fys = np.zeros((n, cap), np.int32)
+    fleet = (fxs, fys, np.full((n, cap), -1, np.int8), np.full(n, -1, np.int32), np.full(n * cap, -1, np.int32),
+             np.full(cap * zones, -1, np.int32), fxs.reshape(-1), fys.reshape(-1))  # fmt: skip
+    sizes = (zones, zones_x, cap, horizon, x0, y0, shift)
     for k in range(ranks.shape[0]):
         _enter_row(fleet, sizes, ranks[k], xs, ys, courses, offsets[k], offsets[k + 1], 0, stay)
+    return fleet[:6] + (x0, y0, x1, y1, shift, zones_x, zones, cap)
 
 
 @njit(cache=True, inline="always")
@@ -255,11 +267,11 @@ def _box(xs, ys, x0, y0, x1, y1):  # type: ignore[no-untyped-def]
 
 
 @njit(cache=True)
-def zone_shift(width, height, vessels, least):  # type: ignore[no-untyped-def]
+def zone_shift(width, height, vessels, least, per_vessel=ZONES_PER_VESSEL):  # type: ignore[no-untyped-def]
     """The zones' side, ``2**shift`` cells (at least ``2**least``: MIN_SHIFT, read by the caller so that
     tests may change it), for plans spanning ``width`` × ``height`` cells: widened while there would
-    be more than ``ZONES_PER_VESSEL`` zones per vessel (at least 64)."""
-    shift, most = least, max(64, ZONES_PER_VESSEL * vessels)
+    be more than ``per_vessel`` zones per vessel (at least 64)."""
+    shift, most = least, max(64, per_vessel * vessels)
     while (((width - 1) >> shift) + 1) * (((height - 1) >> shift) + 1) > most:
         shift += 1
     return shift

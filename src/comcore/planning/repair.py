@@ -129,7 +129,9 @@ def repair(
     if first == {}:
         return Outcome(paths, [Node(0)], encounters, [], [])
     headings = {v.id: v.heading for v in scenario.vessels}
-    index = FleetIndex(scenario.at_goal, headings, paths)  # kept in step with `paths` by _apply
+    # Kept in step with `paths` by _apply; its per-step tables are for Python searches only (a pair
+    # whose searches run compiled reads the plans directly: building them cost more than the searches).
+    index = FleetIndex(scenario.at_goal, headings, paths, tables=False if compiled_searches else None)
     watch = ProblemWatch(index, first)  # and the pairs' problems with the index
     splices_used = 0
     prioritised_done = False

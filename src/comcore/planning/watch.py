@@ -339,6 +339,8 @@ def _in_range_steps_of(
     of ``v`` on track ``tr``, appended in order (compiled if it may: :func:`search_kernel.in_range`)."""
     if compiled.on():
         return _in_range_steps_compiled(index, v, tr, steps, found, skip)
+    if not index.keep_tables:  # (a pair whose searches run compiled: the plans read, no tables built)
+        return _in_range_steps_direct(index.tracks, v, tr, steps, found, skip)
     near_of = index.near_of
     for t in steps:
         c = tr.cell(t)
@@ -349,6 +351,27 @@ def _in_range_steps_of(
             for w in ws:
                 if w not in skip:
                     found.setdefault(w, []).append(t)
+    return found
+
+
+def _in_range_steps_direct(
+    tracks: Mapping[str, Track], v: str, tr: Track, steps: range, found: dict[str, list[int]], skip: Set[str]
+) -> dict[str, list[int]]:
+    """:func:`_in_range_steps_of` read off the other plans themselves, step by step (the index's
+    ``near_of`` without its tables: a vessel is in her last cell after it under ``stay``, gone under
+    ``leave``, as there; the answer in the same order). Cheaper than building the tables for a
+    few vessels."""
+    others = [(w, tracks[w]) for w in sorted(tracks) if w != v and w not in skip]
+    r = CQ_RANGE
+    for t in steps:
+        c = tr.cell(t)
+        if c is None:
+            continue
+        x, y = c
+        for w, tw in others:
+            d = tw.cell(t)
+            if d is not None and -r <= d[0] - x <= r and -r <= d[1] - y <= r:
+                found.setdefault(w, []).append(t)
     return found
 
 
