@@ -10,7 +10,7 @@ import random
 from contextlib import contextmanager
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from comcore.errors import NoPathError
@@ -32,6 +32,8 @@ from comcore.planning.watch import (
     _row_order,
     first_breaches,
     first_problem,
+    first_problems,
+    first_problems_compiled,
     in_range_steps,
 )
 from comcore.traffic import random_scene, transit_mix, transit_scene
@@ -226,6 +228,37 @@ def test_the_first_look_at_a_fleet_is_the_same_compiled(fleet, at_goal, headings
     assert steps == {pair: pair_steps for pair, (pair_steps, _) in want.items()}
     for v, tr in fresh.tracks.items():  # and the tracks took views with the right courses
         assert look_kernel.course_array(courses_of(tr.path, headings.get(v))).tolist() == tr.arrays()[2].tolist()
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.dictionaries(st.sampled_from("ab"), walks(7), min_size=2, max_size=2) | big_fleets,
+    st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]),
+    st.dictionaries(st.sampled_from("abcdefgh"), headings_or_none),
+)
+@example({"a": ((0, 0), (1, 0), (2, 0), (3, 0)), "b": ((2, 0),)}, AtGoal.STAY, {})  # (b moored in a's way)
+def test_a_first_look_compiled_where_the_list_runs_in_python_is_the_same(fleet, at_goal, headings):
+    """A pair's solution list runs in Python but its first look compiled (one call on the two plans'
+    arrays; a fleet's by the fleet's look): the same problems as the Python look."""
+    index = FleetIndex(at_goal, headings, fleet)
+    with compiled(False):
+        want = first_problems(index.tracks, index.stay)
+    fresh = FleetIndex(at_goal, headings, fleet)  # (tracks with no arrays yet: the look makes them)
+    with compiled_switch.within(False):
+        got = first_problems_compiled(fresh.tracks, fresh.stay)
+    assert repr(got) == repr(want)
+    for v, tr in fresh.tracks.items():  # (a fleet's tracks take views of its arrays: the right courses)
+        assert look_kernel.course_array(courses_of(tr.path, headings.get(v))).tolist() == tr.arrays()[2].tolist()
+
+
+@pytest.mark.parametrize("pair", [True, False])
+def test_a_compiled_first_look_raises_on_a_move_of_more_than_one_cell(pair):
+    """As the tracks' courses do (the compiled look works out every course; the Python one only
+    those it judges): a plan is never judged on a move the motion model does not have."""
+    fleet = {"a": ((0, 0), (1, 0), (3, 0)), "b": ((5, 5),)} | ({} if pair else {"c": ((6, 6), (6, 5))})
+    tracks = {v: Track(p, Heading.E, AtGoal.LEAVE) for v, p in fleet.items()}
+    with pytest.raises(ValueError, match="one cell|4-neighbour|adjacent"):
+        first_problems_compiled(tracks, False)
 
 
 @pytest.mark.parametrize("side, n", [(256, 10), (64, 50), (32, 100), (128, 200)])

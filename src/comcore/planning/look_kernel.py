@@ -4,7 +4,8 @@
 within close-quarters range, with the steps at which it does, and each pair's first
 problem. In Python that look is a vectorised sweep (or plain loops for a small fleet) and
 a judgement per pair; compiled it is three kernels over the fleet's plans laid end to end
-(``xs``, ``ys``, vessel ``r``'s cells at ``offsets[r]:offsets[r + 1]``, vessels by rank):
+(``xs``, ``ys``, vessel ``r``'s cells at ``offsets[r]:offsets[r + 1]``, vessels by rank), run
+in one call (:func:`fleet_first_look`):
 
 - :func:`fleet_courses`: every plan's courses (:func:`~comcore.planning.tracks.courses_of`'s
   rule, written again — the tests hold the two equal);
@@ -26,15 +27,27 @@ import numpy as np
 from numba import njit
 
 from comcore.planning.fleet_arrays import zone_shift
-from comcore.planning.search_kernel import _CQ, _GONE, BREACH, SWAP, _at, _cell_at, in_range, pair_problems
+from comcore.planning.search_kernel import (
+    _CQ,
+    _GONE,
+    BREACH,
+    NO_PROBLEM,
+    SWAP,
+    _at,
+    _cell_at,
+    in_range,
+    pair_problems,
+)
 
 __all__ = [
     "BAD_MOVE",
     "course_array",
     "courses",
     "fleet_courses",
+    "fleet_first_look",
     "fleet_first_problems",
     "fleet_in_range",
+    "pair_first_look",
     "trial_first_problem",
     "vessel_problems",
 ]
@@ -203,6 +216,62 @@ def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: 
         if rows.shape[0]:
             out[k] = rows[0]
     return out
+
+
+@njit(cache=True)
+def fleet_first_look(xs, ys, offsets, headings, stay):  # type: ignore[no-untyped-def]
+    """The three kernels in one call (a numba call costs ~2.5 µs and ~1 µs a returned array: a small
+    fleet's look was mostly that): :func:`fleet_courses`, :func:`fleet_in_range` to the step after
+    the last arrival, and :func:`fleet_first_problems`. Returns ``(courses, bad, pa, pb, rows)``,
+    the pairs with a problem only (``pa[k] < pb[k]``, in pair order) and ``rows[k]`` the first
+    problem of pair ``k``; ``bad`` the first plan with a bad move, and then no pairs (else -1)."""
+    cs, bads = fleet_courses(xs, ys, offsets, headings)
+    n = offsets.shape[0] - 1
+    bad = -1
+    for r in range(n):
+        if bads[r]:
+            bad = r
+            break
+    if n < 2 or bad >= 0:
+        none = np.empty(0, np.int64)
+        return cs, bad, none, none, np.empty((0, 6), np.int64)
+    last = 0
+    for r in range(n):
+        last = max(last, offsets[r + 1] - offsets[r])  # (the last step of the longest plan, plus one)
+    pa, pb, cuts, ts = fleet_in_range(xs, ys, offsets, stay, last)
+    rows = fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
+    keep = rows[:, 0] != NO_PROBLEM
+    return cs, bad, pa[keep], pb[keep], rows[keep]
+
+
+@njit(cache=True)
+def pair_first_look(xa, ya, ha, xb, yb, hb, stay):  # type: ignore[no-untyped-def]
+    """:func:`fleet_first_look` of two plans ``a < b`` (initial headings ``ha``, ``hb``; -1 for none),
+    read where they are rather than laid end to end (the lay-out cost a pair's look more than its
+    judgement), their courses not returned (a look of its own: its tracks are not kept). Returns
+    ``(bad, row)``: the pair's first problem (kind ``NO_PROBLEM`` for none), and ``bad`` 1 or 2 if
+    plan ``a`` or ``b`` has a move that is not to a 4-neighbour (then no problem), else 0."""
+    ca, cb = courses(xa, ya, ha), courses(xb, yb, hb)
+    row = np.zeros(6, np.int64)
+    if ca.shape[0] and ca[0] == BAD_MOVE:
+        return 1, row
+    if cb.shape[0] and cb[0] == BAD_MOVE:
+        return 2, row
+    end_a, end_b = xa.shape[0] - 1, xb.shape[0] - 1
+    last = max(end_a, end_b) + 1  # (as fleet_in_range: to the step after the last arrival)
+    steps = np.empty(last + 1, np.int64)
+    m = 0
+    for t in range(last + 1):
+        ax, ay = _at(xa, ya, end_a, stay, t)
+        bx, by = _at(xb, yb, end_b, stay, t)
+        if _close(ax, ay, bx, by):
+            steps[m] = t
+            m += 1
+    if m:
+        rows = pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps[:m], True)
+        if rows.shape[0]:
+            row[:] = rows[0]
+    return 0, row
 
 
 @njit(cache=True)

@@ -47,7 +47,7 @@ from comcore.planning.problems import Problem, Situation, conflict_situation, ep
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
 from comcore.planning.spacetime import SpaceTimePlanner
 from comcore.planning.tracks import Track
-from comcore.planning.watch import ProblemWatch, first_problems
+from comcore.planning.watch import ProblemWatch, first_problems, first_problems_compiled
 
 __all__ = ["Outcome", "repair", "Work", "SEARCH_LIMIT"]
 
@@ -125,7 +125,11 @@ def repair(
     # Where the solution list runs in Python (a small fleet's does), the watch's first look comes
     # before the index and the watch are built: a calm scene needs neither, and they were a
     # quarter of its phase 2 (two vessels on 7 × 7: 50 → 38 µs). The watch then starts from it.
-    first = None if compiled.on() else first_problems(tracks_for(scenario, paths), scenario.at_goal is AtGoal.STAY)
+    # With the loops loaded, that look is compiled (one call) even where the list runs in Python.
+    first = None
+    if not compiled.on():
+        look = first_problems_compiled if compiled_searches else first_problems
+        first = look(tracks_for(scenario, paths), scenario.at_goal is AtGoal.STAY)
     if first == {}:
         return Outcome(paths, [Node(0)], encounters, [], [])
     headings = {v.id: v.heading for v in scenario.vessels}

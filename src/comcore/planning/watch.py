@@ -20,7 +20,7 @@ that step's vertex conflict comes before every breach from it on.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping, Set
+from collections.abc import Iterable, Iterator, Mapping, Set
 from heapq import heapify, heappop, heappush
 from itertools import accumulate
 
@@ -29,6 +29,7 @@ from comcore.model.geometry import Cell
 from comcore.planning import compiled
 from comcore.planning.close_quarters import CQ_RANGE, NOT_JUDGED, Episode, entry_code, new_episode, step_violations
 from comcore.planning.occupancy import FleetIndex
+from comcore.planning.path_arrays import xy_arrays
 from comcore.planning.problems import Problem
 from comcore.planning.tracks import Track
 
@@ -279,7 +280,7 @@ class ProblemWatch:
             wid = ids[w]
             yield ((v, wid) if v < wid else (wid, v)), row
 
-    def _record_first(self, found: Iterator[tuple[Pair, list[int]]]) -> None:
+    def _record_first(self, found: Iterable[tuple[Pair, list[int]]]) -> None:
         """:meth:`_record` of every pair's first problem (as a compiled row) of the first look, into
         an empty watch: the heap made at once (a crowd has hundreds)."""
         self._heap.extend(self._entered(pair, row) for pair, row in found)
@@ -402,36 +403,48 @@ def _in_range_steps_compiled(
     return found
 
 
-def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> Iterator[tuple[Pair, list[int]]]:
+def _first_look_compiled(tracks: Mapping[str, Track], stay: bool) -> list[tuple[Pair, list[int]]]:
     """Every pair with a problem, and its first problem's row — the answers of
-    :func:`in_range_steps` and :func:`first_problem`, from :mod:`.look_kernel` in three calls for
-    the fleet. The tracks that had no arrays take views of the fleet's."""
-    ids, (xs, ys, cs, offsets), (pa, pb, cuts, ts) = _fleet_in_range_compiled(tracks, stay)
-    rows = compiled.loops().look_kernel.fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts)
-    for a, b, row in zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True):
-        if row[0] != NO_PROBLEM:
-            yield (ids[a], ids[b]), row
+    :func:`in_range_steps` and :func:`first_problem`, from :func:`look_kernel.fleet_first_look` in
+    one call for the fleet. The tracks that had no arrays take views of the fleet's."""
+    k = compiled.loops()  # (numba: imported on first use)
+    ids, fleet, (xs, ys, offsets, headings) = _laid_out(tracks)
+    cs, bad, pa, pb, rows = k.look_kernel.fleet_first_look(xs, ys, offsets, headings, stay)
+    _adopted(fleet, xs, ys, cs, offsets, bad)
+    return [((ids[a], ids[b]), row) for a, b, row in zip(pa.tolist(), pb.tolist(), rows.tolist(), strict=True)]
 
 
 def _fleet_in_range_compiled(tracks: Mapping[str, Track], stay: bool):  # type: ignore[no-untyped-def]
     """``(ids, (xs, ys, courses, offsets), (pa, pb, cuts, ts))``: the fleet's plans laid end to end
     and :func:`look_kernel.fleet_in_range` on them (``in_range_steps``' answer, by rank)."""
-    k = compiled.loops()  # (numba: imported on first use)
-    np, look_kernel = k.np, k.look_kernel
+    look_kernel = compiled.loops().look_kernel  # (numba: imported on first use)
+    ids, fleet, (xs, ys, offsets, headings) = _laid_out(tracks)
+    cs, bads = look_kernel.fleet_courses(xs, ys, offsets, headings)
+    _adopted(fleet, xs, ys, cs, offsets, int(bads.argmax()) if bads.any() else -1)
+    last = max(tr.end for tr in fleet) + 1
+    return ids, (xs, ys, cs, offsets), look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
+
+
+def _laid_out(tracks: Mapping[str, Track]):  # type: ignore[no-untyped-def]
+    """``(ids, fleet, (xs, ys, offsets, headings))``: the tracks by rank (the ids sorted), their plans
+    laid end to end and their initial headings (-1 for none), as the look kernels read them."""
+    k = compiled.loops()
     ids = sorted(tracks)
     fleet = [tracks[v] for v in ids]
     xs, ys, offsets = k.quick_checks.flat([tr.path for tr in fleet])
-    headings = np.array([-1 if tr.heading is None else int(tr.heading) for tr in fleet], np.int64)
-    cs, bad = look_kernel.fleet_courses(xs, ys, offsets, headings)
-    if bad.any():
-        for tr in fleet:
-            tr.courses  # noqa: B018 (a move that is not to a 4-neighbour: raises, as the Python look would)
+    headings = k.np.array([-1 if tr.heading is None else int(tr.heading) for tr in fleet], k.np.int64)
+    return ids, fleet, (xs, ys, offsets, headings)
+
+
+def _adopted(fleet: list[Track], xs, ys, cs, offsets, bad: int) -> None:  # type: ignore[no-untyped-def]
+    """The tracks without arrays given views of the fleet's; if plan ``bad`` (>= 0) has a move that is
+    not to a 4-neighbour, raised as the Python look would."""
+    if bad >= 0:
+        fleet[bad].courses  # noqa: B018 (raises)
     bounds = offsets.tolist()
     for tr, lo, hi in zip(fleet, bounds, bounds[1:], strict=False):
         if tr._arrays is None:
             tr.adopt(xs[lo:hi], ys[lo:hi], cs[lo:hi])
-    last = max(tr.end for tr in fleet) + 1
-    return ids, (xs, ys, cs, offsets), look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
 
 
 def in_range_steps(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, list[int]]:
@@ -520,6 +533,26 @@ def first_problems(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, Proble
         if problem is not None:
             found[(a, b)] = problem
     return found
+
+
+def first_problems_compiled(tracks: Mapping[str, Track], stay: bool) -> dict[Pair, Problem]:
+    """:func:`first_problems` by the compiled first look, whether or not the loops run compiled here
+    (a pair's solution list runs in Python, its look in one kernel call on the two plans' arrays:
+    :func:`look_kernel.pair_first_look`; a pair's tracks are left without arrays)."""
+    if len(tracks) != 2:
+        return {
+            (a, b): _problem_of_row(a, b, tracks[a], tracks[b], row)
+            for (a, b), row in _first_look_compiled(tracks, stay)
+        }  # type: ignore[misc]
+    a, b = sorted(tracks)
+    ta, tb = tracks[a], tracks[b]
+    (xa, ya), (xb, yb) = xy_arrays(ta.path), xy_arrays(tb.path)
+    ha, hb = -1 if ta.heading is None else int(ta.heading), -1 if tb.heading is None else int(tb.heading)
+    bad, row = compiled.loops().look_kernel.pair_first_look(xa, ya, ha, xb, yb, hb, stay)
+    if bad:
+        (ta, tb)[bad - 1].courses  # noqa: B018 (not a move of one cell: raises, as the Python look would)
+    problem = _problem_of_row(a, b, ta, tb, row.tolist())
+    return {} if problem is None else {(a, b): problem}
 
 
 def first_problem(a: str, b: str, ta: Track, tb: Track, steps: list[int]) -> Problem | None:
