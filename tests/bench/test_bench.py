@@ -164,3 +164,19 @@ def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(m
     assert not best["cbs"]["solved"] and list(best) == ["comcore", "lacam", "pibt", "cbs"]
     one = bench_run._in_turns(inst, ("comcore",), 60)  # no peers: one round
     assert one["comcore"]["round"] == 3
+
+
+def test_the_time_limit_is_the_solvers_alone_not_the_making_of_the_scene():
+    """A scene slow to make (1000 random vessels on 256 × 256: 30–90 s) is made before the child is
+    forked: a solve well within the limit is not stopped by it (real forked children)."""
+    import time
+
+    make = bench_run._random_stay(1, 8, 4)
+
+    def slow_make():
+        time.sleep(1.5)
+        return make()
+
+    inst = bench_run.Instance("scaling", "slow-to-make", slow_make, 4, 8, 0.0)
+    result = bench_run._in_turns(inst, ("comcore",), 1.0)["comcore"]
+    assert result["solved"] and result["total_s"] < 1.0

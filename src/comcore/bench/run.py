@@ -27,9 +27,9 @@ one's best round kept, so that a drift of the machine's speed over minutes does 
 ratio.
 
 Each run happens in a forked child (so a slow instance is stopped at the time limit and
-memory is measured in isolation): the wall time of ``solve``, its phase-1 and phase-2
-times, and the peak of Python allocations (tracemalloc, in a second, traced run when
-the first took under 10 s).
+memory is measured in isolation; the scene is made before, so that the limit is the solver's
+alone): the wall time of ``solve``, its phase-1 and phase-2 times, and the peak of Python
+allocations (tracemalloc, in a second, traced run when the first took under 10 s).
 """
 
 from __future__ import annotations
@@ -167,12 +167,11 @@ def instances(quick: bool) -> Iterator[Instance]:
             yield Instance("movingai", f"{Path(map_name).stem}-k{k}", _movingai(map_name, scen, k), k, 32, 0.0)
 
 
-def _ours(inst: Instance, queue: Any) -> None:
+def _ours(sc: Scenario, queue: Any) -> None:
     from comcore.errors import NoPathError
     from comcore.planning.solver import solve
     from comcore.planning.validate import validate_plan
 
-    sc = inst.make()
     try:
         total, sol = best_of(lambda: solve(sc))
     except NoPathError as exc:
@@ -201,10 +200,10 @@ def _ours(inst: Instance, queue: Any) -> None:
         queue.put(row)
 
 
-def _peer(name: str, inst: Instance, limit: float, queue: Any) -> None:
+def _peer(name: str, sc: Scenario, limit: float, queue: Any) -> None:
     from comcore.bench.peers import run_peer
 
-    queue.put(run_peer(name, inst.make(), limit))
+    queue.put(run_peer(name, sc, limit))
 
 
 def _in_child(target: Callable[..., None], args: tuple[Any, ...], limit: float) -> dict[str, Any]:
@@ -293,6 +292,9 @@ def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[st
     """Each of ``solvers`` on ``inst`` in a child, in turn, :data:`PEER_ROUNDS` rounds when there are
     peers; each one's best round (a failed or slow one is not run again)."""
     best: dict[str, dict[str, Any]] = {}
+    # The scene is made here, once, not in each child: the limit is the solver's, and making 1000
+    # random vessels on 256 × 256 takes 30–90 s (the generator reshuffles the water after each one).
+    sc = inst.make()
     for _ in range(PEER_ROUNDS if len(solvers) > 1 else 1):
         for name in solvers:
             if name in ("cbs", "wcbs") and inst.vessels > 50:
@@ -302,9 +304,9 @@ def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[st
             if kept is not None and not (kept.get("solved") and kept["total_s"] < ROUND_AGAIN_S):
                 continue
             if name == "comcore":
-                result = _in_child(_ours, (inst,), limit)
+                result = _in_child(_ours, (sc,), limit)
             else:
-                result = _in_child(_peer, (name, inst, limit), limit)
+                result = _in_child(_peer, (name, sc, limit), limit)
             if kept is None or (result.get("solved") and result["total_s"] < kept["total_s"]):
                 best[name] = result
     return best
