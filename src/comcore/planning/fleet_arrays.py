@@ -83,7 +83,7 @@ class FleetArrays:
             flat = [np.concatenate([a[k] for a in arrays]) for k in range(3)]
         else:
             flat = [np.empty(0, np.int64), np.empty(0, np.int64), np.empty(0, np.int8)]
-        offsets = np.array([0, *accumulate(tr.end + 1 for tr in map(index.tracks.__getitem__, ids))], np.int64)
+        offsets = np.array([0, *accumulate(len(a[0]) for a in arrays)], np.int64)
         ranks = np.array([self.rank[v] for v in ids], np.int64)
         box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
         made = _made(

@@ -92,14 +92,16 @@ def courses(xs, ys, heading):  # type: ignore[no-untyped-def]
 
 @njit(cache=True)
 def fleet_courses(xs, ys, offsets, headings):  # type: ignore[no-untyped-def]
-    """:func:`courses` of every plan, laid end to end as ``xs``; ``bad[r]`` if plan ``r`` has a bad move."""
+    """:func:`courses` of every plan, laid end to end as ``xs``, and ``bad``: the first plan with a bad
+    move (-1 for none)."""
     out = np.empty(xs.shape[0], np.int64)
-    bad = np.zeros(offsets.shape[0] - 1, np.bool_)
+    bad = -1
     for r in range(offsets.shape[0] - 1):
         lo, hi = offsets[r], offsets[r + 1]
         cs = courses(xs[lo:hi], ys[lo:hi], headings[r])
         out[lo:hi] = cs
-        bad[r] = hi > lo and cs[0] == BAD_MOVE
+        if bad < 0 and hi > lo and cs[0] == BAD_MOVE:
+            bad = r
     return out, bad
 
 
@@ -225,13 +227,8 @@ def fleet_first_look(xs, ys, offsets, headings, stay):  # type: ignore[no-untype
     the last arrival, and :func:`fleet_first_problems`. Returns ``(courses, bad, pa, pb, rows)``,
     the pairs with a problem only (``pa[k] < pb[k]``, in pair order) and ``rows[k]`` the first
     problem of pair ``k``; ``bad`` the first plan with a bad move, and then no pairs (else -1)."""
-    cs, bads = fleet_courses(xs, ys, offsets, headings)
+    cs, bad = fleet_courses(xs, ys, offsets, headings)
     n = offsets.shape[0] - 1
-    bad = -1
-    for r in range(n):
-        if bads[r]:
-            bad = r
-            break
     if n < 2 or bad >= 0:
         none = np.empty(0, np.int64)
         return cs, bad, none, none, np.empty((0, 6), np.int64)

@@ -419,8 +419,8 @@ def _fleet_in_range_compiled(tracks: Mapping[str, Track], stay: bool):  # type: 
     and :func:`look_kernel.fleet_in_range` on them (``in_range_steps``' answer, by rank)."""
     look_kernel = compiled.loops().look_kernel  # (numba: imported on first use)
     ids, fleet, (xs, ys, offsets, headings) = _laid_out(tracks)
-    cs, bads = look_kernel.fleet_courses(xs, ys, offsets, headings)
-    _adopted(fleet, xs, ys, cs, offsets, int(bads.argmax()) if bads.any() else -1)
+    cs, bad = look_kernel.fleet_courses(xs, ys, offsets, headings)
+    _adopted(fleet, xs, ys, cs, offsets, bad)
     last = max(tr.end for tr in fleet) + 1
     return ids, (xs, ys, cs, offsets), look_kernel.fleet_in_range(xs, ys, offsets, stay, last)
 
