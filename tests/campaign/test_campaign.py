@@ -14,7 +14,7 @@ import pyarrow.parquet as pq
 import pytest
 import yaml
 
-from comcore.campaign.evaluate import TIMING_COLUMNS
+from comcore.campaign.evaluate import PREFER_COMPILED_SCENES, TIMING_COLUMNS
 from comcore.campaign.spec import spec_from_mapping
 from comcore.cli import main
 from comcore.errors import InputError
@@ -292,12 +292,21 @@ def test_a_campaign_can_bound_each_scenes_search_work(tmp_path):
         spec_from_mapping(dict(SPEC, max_expansions=0), "bad.yaml")
 
 
-@pytest.mark.parametrize("vessels, loaded", [([2, 4], False), ([10, 12], True)])
-def test_a_chunk_runs_the_compiled_loops_only_for_fleets_that_gain(vessels, loaded):
-    """In a fresh worker process: a family of tiny fleets stays in Python (quicker there), one
-    whose fleets reach PREFER_COMPILED_FROM vessels loads the compiled loops (when installed)."""
+@pytest.mark.parametrize(
+    "vessels, count, loaded",
+    [
+        ([2, 4], 2, False),
+        ([2, 4], PREFER_COMPILED_SCENES - 1, False),
+        ([10, 12], 2, True),
+        ([2, 4], PREFER_COMPILED_SCENES, True),
+    ],
+)
+def test_a_chunk_runs_the_compiled_loops_only_for_families_that_gain(vessels, count, loaded):
+    """In a fresh worker process: a family of a few tiny fleets stays in Python (quicker there), one
+    whose fleets reach PREFER_COMPILED_FROM vessels loads the compiled loops (when installed), and so
+    does one of PREFER_COMPILED_SCENES scenes or more (its first two evaluated here)."""
     pytest.importorskip("numba")
-    spec = {"name": "w", "families": [{**SPEC["families"][0], "count": 2, "vessels": vessels}]}
+    spec = {"name": "w", "families": [{**SPEC["families"][0], "count": count, "vessels": vessels}]}
     code = (
         "import json, sys\n"
         "from comcore.campaign.evaluate import run_chunk\n"

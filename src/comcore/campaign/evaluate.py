@@ -116,10 +116,14 @@ def evaluate_scene(
 
 
 #: A chunk of a family whose fleets reach this many vessels runs the compiled loops (when installed)
-#: from its first scene. Below it they gain nothing: 10 000 scenes of 2–4 vessels on
-#: 7 × 7, serial, 11.5 s compiled against 9.7 s in Python (docs/campaigns.md); the paper's ten
-#: vessels 7.7 → 3.3 ms a scene, 100 on 32 × 32 0.40 → 0.12 s.
+#: from its first scene: the paper's ten vessels 7.7 → 3.3 ms a scene, 100 on 32 × 32 0.40 → 0.12 s.
 PREFER_COMPILED_FROM = 10
+#: ... and so does a chunk of a family of this many scenes, whatever its fleets: the loops save the
+#: small scenes about a quarter of their time (2–4 vessels on 7 × 7, solve + check: 1.89 against
+#: 2.45 ms a scene in one process, best of 6 × 1000, docs/campaigns.md), so loading them (0.5–1.3 s
+#: a process) is won back once a process evaluates ~2 300 such scenes — serially, or shared by a
+#: pool of two. A family of a few hundred or thousand small scenes stays in Python.
+PREFER_COMPILED_SCENES = 5000
 
 
 def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> list[dict[str, Any]]:
@@ -128,6 +132,6 @@ def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> l
 
     spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
     fam = spec.family(family)
-    if fam.vessels[1] >= PREFER_COMPILED_FROM:  # a chunk solves many scenes: loading the loops is soon won back
+    if fam.vessels[1] >= PREFER_COMPILED_FROM or fam.count >= PREFER_COMPILED_SCENES:  # (the load won back)
         compiled.prefer()
     return [evaluate_scene(fam, k, spec.steps, spec.max_expansions) for k in range(start, stop)]
