@@ -42,6 +42,7 @@ from comcore.model.vessel import Vessel
 from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
+from comcore.planning.last_resorts import LastResorts
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem, Situation, conflict_situation, episode_situation
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
@@ -82,6 +83,8 @@ class Work:
         #: pair's, :data:`~comcore.planning.solver.COMPILED_FROM`): a pair's replan searched in Python
         #: cost more than the fleet arrays it needs (transit on 32×32 with one replan: 0.81 → 0.59 ms).
         self.compiled_searches = compiled_searches
+        #: The last-resort answers of the solve's fleet index, kept while they hold (set by `repair`).
+        self.last_resorts: LastResorts | None = None
 
     @property
     def out(self) -> bool:
@@ -98,6 +101,30 @@ class Work:
         with compiled.within(True) if self.compiled_searches else nullcontext():
             found = planner.plan(vessel, prefix, budget=budget, **kw)
         self.spent += planner.expansions - before
+        return found
+
+    def last_resort(self, planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
+        """The shortest safe plan from ``vessel``'s start, the rules left out of the search and its
+        breaches counted: ``search(planner, vessel, (vessel.start,), strict=False, rules=False)``,
+        or the same answer kept from an earlier such search if the fleet it read is unchanged
+        (:mod:`.last_resorts`), its expansions counted as spent all the same."""
+        memo = self.last_resorts
+        if memo is None or memo.index is not planner.index:
+            return self.search(planner, vessel, (vessel.start,), strict=False, rules=False)
+        limit = planner.max_expansions
+        if self.limit is not None:
+            limit = min(limit, max(0, self.limit - self.spent))
+        kept = memo.answer(planner, vessel, limit)
+        if kept is not None:
+            path, expansions = kept
+            planner.expansions += expansions
+            self.spent += expansions
+            return path, planner.breaches_from_start(vessel, path)
+        reads: list = []  # type: ignore[type-arg]
+        before = planner.expansions
+        found = self.search(planner, vessel, (vessel.start,), strict=False, rules=False, reads=reads)
+        if found is not None and reads:
+            memo.keep(planner, vessel, found[0], planner.expansions - before, reads[0])
         return found
 
 
@@ -137,6 +164,8 @@ def repair(
     # whose searches run compiled reads the plans directly: building them cost more than the searches).
     index = FleetIndex(scenario.at_goal, headings, paths, tables=False if compiled_searches else None)
     watch = ProblemWatch(index, first)  # and the pairs' problems with the index
+    if compiled.on() or compiled_searches:  # (only the compiled searches say what they read)
+        work.last_resorts = LastResorts(index, scenario.grid.width, scenario.grid.height)
     splices_used = 0
     prioritised_done = False
     bound = max_iterations + len(vessels) + 2
@@ -351,8 +380,10 @@ def _replan(
     one step, the open episodes with a crowd multiply the states: 1.7 million expansions again).
     Past both budgets the vessel takes the shortest safe plan, found with the rules left out of
     the search (the complete last resort), and its breaches are counted and reported as Rule 2(b)
-    departures. No search of the 300-scene transit suite comes near either budget (the largest
-    takes 4 929 expansions), so the budgets change no plan there.
+    departures; asked again for the same vessel while the fleet it read is unchanged, it is given
+    again rather than searched (:mod:`.last_resorts`: the same plan). No search of the 300-scene
+    transit suite comes near either budget (the largest takes 4 929 expansions), so the budgets
+    change no plan there.
     """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     if not compliant:
@@ -373,7 +404,7 @@ def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel, work: Work) -> t
     """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else the
     shortest safe plan (the rules left out of the search, its breaches counted)."""
     found = work.search(planner, vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
-    return found or work.search(planner, vessel, (vessel.start,), strict=False, rules=False)
+    return found or work.last_resort(planner, vessel)
 
 
 def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work | None = None) -> dict[str, Path] | None:

@@ -26,7 +26,7 @@ from comcore.planning.array_heap import grown, grown_rows
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
-__all__ = ["search", "violations"]
+__all__ = ["search", "search_reading", "breaches_from", "violations"]
 
 _HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
 _FREE, _HOLD = 4, 5
@@ -433,16 +433,47 @@ def search(  # type: ignore[no-untyped-def]
     resumes; ``breaches`` the plan's after the prefix (the search's count, or with ``rules``
     off, counted along it: :func:`breaches_along`).
     """
+    found, xs, ys, breaches, expansions, _ = _laid_out_search(
+        fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
+        fx, fy, after, limit, tail_checks, penalty, weight2, False,
+    )  # fmt: skip
+    return found, xs, ys, breaches, expansions
+
+
+@njit(cache=True)
+def search_reading(  # type: ignore[no-untyped-def]
+    fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
+    fx, fy, after, limit, tail_checks, penalty, weight2,
+):  # fmt: skip
+    """:func:`search`, and what it read of the fleet: the cell-steps ``(t × height + y) × width + x``
+    of the states it expanded, sorted, once each (``t`` capped at ``t_static``, as its closed set
+    keeps them). The search asks the fleet only about the moves out of those states — the cells
+    at the next step, the swaps — and, in the soft and strict modes, the vessels within range of
+    them; so a change of the fleet away from them leaves its answer as it was
+    (:mod:`.last_resorts`)."""
+    return _laid_out_search(
+        fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
+        fx, fy, after, limit, tail_checks, penalty, weight2, True,
+    )  # fmt: skip
+
+
+@njit(cache=True)
+def _laid_out_search(  # type: ignore[no-untyped-def]
+    fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
+    fx, fy, after, limit, tail_checks, penalty, weight2, reading,
+):  # fmt: skip
+    """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty)."""
     if course0 == _FREE:
         eps = np.empty((0, 4), np.int32)
     else:
         eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
-    found, cells, k, npen, more, expansions = _search(
+    found, cells, k, npen, more, expansions, closed = _search(
         fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
         rules, fx, fy, after, limit, tail_checks, penalty, weight2,
     )  # fmt: skip
+    read = _cell_steps(closed) if reading else np.empty(0, np.int64)
     if not found:
-        return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions
+        return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions, read
     m = cells.shape[0]
     rest = fx.shape[0] - (k + 1) if found == FOUND_RESUME else 0
     xs, ys = np.empty(t0 + 1 + m + rest, np.int64), np.empty(t0 + 1 + m + rest, np.int64)
@@ -451,10 +482,29 @@ def search(  # type: ignore[no-untyped-def]
     if rest:
         xs[t0 + 1 + m :], ys[t0 + 1 + m :] = fx[k + 1 :], fy[k + 1 :]
     if found == FOUND_RESUME:
-        return found, xs, ys, npen // penalty + more, expansions
+        return found, xs, ys, npen // penalty + more, expansions, read
     if rules:
-        return found, xs, ys, npen // penalty, expansions
-    return found, xs, ys, breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps), expansions
+        return found, xs, ys, npen // penalty, expansions, read
+    return found, xs, ys, breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps), expansions, read
+
+
+@njit(cache=True)
+def breaches_from(fleet, sizes, me, oxs, oys, ocourses, t0, course0, xs, ys):  # type: ignore[no-untyped-def]
+    """The breaches :func:`search` with ``rules`` off counts along its plan ``xs, ys`` from step ``t0`` of
+    the own plan ``oxs, oys`` (courses ``ocourses``) on course ``course0``: the same count, on the fleet
+    as it is now."""
+    if course0 == _FREE:
+        eps = np.empty((0, 4), np.int32)
+    else:
+        eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
+    return breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps)
+
+
+@njit(cache=True)
+def _cell_steps(closed):  # type: ignore[no-untyped-def]
+    """The cell-steps of the keys of a closed set ((cell-step) × 8 + course), sorted, once each."""
+    used = closed[:, 1] >= 0
+    return np.unique(closed[used, 0] >> 3)
 
 
 @njit(cache=True)
@@ -464,7 +514,7 @@ def _search(  # type: ignore[no-untyped-def]
 ):  # fmt: skip
     """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
 
-    Returns ``(found, cells, k, penalty, more, expansions)``: ``found`` 0 (no plan within
+    Returns ``(found, cells, k, penalty, more, expansions, closed)``: ``found`` 0 (no plan within
     ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
     ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
     ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it; infinite:
@@ -558,8 +608,8 @@ def _search(  # type: ignore[no-untyped-def]
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
             memo = _rehashed(memo)
     if found == 0:
-        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS]
-    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS]
+        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed
+    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed
 
 
 @njit(cache=True)

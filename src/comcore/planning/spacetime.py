@@ -127,6 +127,7 @@ class SpaceTimePlanner:
         after: int = 0,
         budget: int | None = None,
         rules: bool = True,
+        reads: list | None = None,  # type: ignore[type-arg]
     ) -> tuple[Path, int] | None:
         """A plan that keeps ``prefix`` (``path[0..t0]``) and reaches the goal, found by the
         weighted search (see the module docstring).
@@ -145,7 +146,9 @@ class SpaceTimePlanner:
         the soft search would drown in the open episodes of a crowd (no ``follow`` then).
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None`` (no plan,
-        or the budget spent).
+        or the budget spent). With ``reads`` (a list) a compiled search appends to it what it read
+        of the fleet (:func:`~comcore.planning.search_kernel.search_reading`; the Python loop
+        appends nothing).
         """
         grid, goal = self.grid, vessel.goal
         if self._memo_version != self.index.version:
@@ -160,7 +163,7 @@ class SpaceTimePlanner:
         course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
         limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
         if compiled.on():  # the same search, move for move (search_kernel)
-            return self._compiled(vessel, prefix, own, course, strict, follow, after, limit, rules)
+            return self._compiled(vessel, prefix, own, course, strict, follow, after, limit, rules, reads)
         start_eps = self._episodes_along(own, t0) if course is not None else ()
         if prefix[-1] == goal and self._goal_ok(goal, t0):
             return prefix, 0
@@ -280,8 +283,10 @@ class SpaceTimePlanner:
         after: int,
         limit: int,
         rules: bool,
+        reads: list | None = None,  # type: ignore[type-arg]
     ) -> tuple[Path, int] | None:
-        """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search`."""
+        """The search of :meth:`plan`, run by :func:`~comcore.planning.search_kernel.search` (or
+        ``search_reading``, for ``reads``)."""
         k = compiled.loops()  # (numba: imported on the first search)
         search_kernel, fleet_arrays = k.search_kernel, k.fleet_arrays
         t0 = len(prefix) - 1
@@ -290,7 +295,8 @@ class SpaceTimePlanner:
         fleet = fleet_arrays.arrays_of(self.index, (self.grid.width, self.grid.height))
         oxs, oys, ocourses = own.arrays()  # (`own.path` begins with the prefix)
         fx, fy = (oxs, oys) if follow is own.path else xy_arrays(follow if follow is not None else ())
-        found, xs, ys, breaches, expansions = search_kernel.search(
+        run = search_kernel.search if reads is None else search_kernel.search_reading
+        found, xs, ys, breaches, expansions, *read = run(
             fleet.kernel_args(),
             fleet.kernel_sizes(),
             fleet_arrays.water_of(self.grid),
@@ -315,11 +321,35 @@ class SpaceTimePlanner:
             _WEIGHT2,
         )
         self.expansions += expansions
+        if reads is not None:
+            reads.extend(read)
         if not found:
             return None
         path = prefix + tuple(zip(xs[t0 + 1 :].tolist(), ys[t0 + 1 :].tolist(), strict=True))  # (tuples made in C)
         path_arrays.note(path, xs, ys)  # (the index and the watch read them next)
         return path, int(breaches)
+
+    def breaches_from_start(self, vessel: Vessel, path: Path) -> int:
+        """The breaches a search from ``vessel``'s start with the rules left out counts along its plan
+        ``path``, on the fleet as it is now (compiled: :func:`~comcore.planning.search_kernel.breaches_from`)."""
+        k = compiled.loops()
+        fleet = k.fleet_arrays.arrays_of(self.index, (self.grid.width, self.grid.height))
+        mine = self.index.tracks.get(self.exclude) if self.exclude is not None else None
+        own = mine if mine is not None and mine.path[0] == path[0] else Track(path[:1], vessel.heading, self.at_goal)
+        course = own.course(0) if vessel.heading is not None else None
+        xs, ys = xy_arrays(path)
+        return int(
+            k.search_kernel.breaches_from(
+                fleet.kernel_args(),
+                fleet.kernel_sizes(),
+                fleet.rank[self.exclude] if self.exclude is not None else -1,
+                *own.arrays(),
+                0,
+                _FREE if course is None else int(course),
+                xs,
+                ys,
+            )  # fmt: skip
+        )
 
     def _tail_clear(
         self, eps: Episodes, cell: Cell, h: int, t: int, tail: Path, goal: Cell, strict: bool
