@@ -1,6 +1,7 @@
 """The compiled space-time search alone: every search of one solve, recorded and replayed.
 
     python benchmarks/search_replay.py [--instance random-32-n100-stay] [--runs 7] [--variant FILE ...]
+                                       [--last-resorts] [--calls N]
 
 Solves a bench instance (``comcore.bench.run.instances``) once with the compiled loops,
 recording a copy of the arguments of each call of ``search_kernel.search`` (the fleet arrays
@@ -9,6 +10,10 @@ again ``--runs`` times and prints the best time, the expansions and the time per
 the kernel without the Python around it, to compare variants of it (session 7: 49 → 34 ms
 for the 108 searches of 100 vessels on 32×32, once the loop stopped counting references).
 The replayed answers are checked against the recorded ones: a difference is an error.
+``--last-resorts`` records only the searches with the rules left out (the last resorts of
+``repair``, run by ``search_reading``: replayed by ``search``), ``--calls N`` only the first
+``N`` (the solve is stopped there: a crowd's solve can take minutes, and each call's copy of
+the fleet arrays megabytes).
 
 ``--variant FILE`` (repeatable): a modified copy of ``src/comcore/planning/search_kernel.py``
 saved anywhere under a name of its own (``FILE``'s folder is put on ``sys.path`` and the file
@@ -25,6 +30,7 @@ from __future__ import annotations
 import argparse
 import copy
 import importlib
+import pickle
 import sys
 import time
 from pathlib import Path
@@ -39,6 +45,9 @@ def main() -> None:
     ap.add_argument("--instance", default="random-32-n100-stay")
     ap.add_argument("--runs", type=int, default=7)
     ap.add_argument("--variant", action="append", default=[], metavar="FILE")
+    ap.add_argument("--last-resorts", action="store_true")
+    ap.add_argument("--calls", type=int, default=None)
+    ap.add_argument("--keep", metavar="FILE", help="the recorded calls saved to FILE, or read from it if it exists")
     args = ap.parse_args()
     compiled.prefer()
     from comcore.planning import search_kernel
@@ -47,19 +56,35 @@ def main() -> None:
     scenario = by_name[args.instance].make()
     solve(scenario)  # (the loops loaded and compiled before anything is recorded)
     calls, answers = [], []
-    search = search_kernel.search
+    search, reading = search_kernel.search, search_kernel.search_reading
 
-    def recording(*call):  # type: ignore[no-untyped-def]
-        calls.append(copy.deepcopy(call))
-        found = search(*call)
-        answers.append(_comparable(found))
-        return found
+    def recorder(kernel):  # type: ignore[no-untyped-def]
+        def recording(*call):  # type: ignore[no-untyped-def]
+            found = kernel(*call)
+            if not args.last_resorts or not call[_RULES]:
+                calls.append(copy.deepcopy(call[:-1]))  # (not the scratch arrays: threaded through below)
+                answers.append(_comparable(found[:5]))
+                if args.calls is not None and len(calls) >= args.calls:
+                    raise _Enough
+            return found
 
-    search_kernel.search = recording
-    try:
-        solve(scenario)
-    finally:
-        search_kernel.search = search
+        return recording
+
+    search_kernel.search, search_kernel.search_reading = recorder(search), recorder(reading)
+    if args.keep and Path(args.keep).exists():
+        calls, answers = pickle.loads(Path(args.keep).read_bytes())
+    else:
+        try:
+            solve(scenario)
+        except _Enough:
+            pass
+        finally:
+            search_kernel.search, search_kernel.search_reading = search, reading
+        if args.keep:
+            Path(args.keep).write_bytes(pickle.dumps((calls, answers)))
+    search_kernel.search, search_kernel.search_reading = search, reading
+    if not calls:
+        raise SystemExit(f"{args.instance}: no search of that kind to replay")
     kernels = {"package": search}
     for file in args.variant:
         path = Path(file).resolve()
@@ -69,14 +94,14 @@ def main() -> None:
     expansions = dict.fromkeys(kernels, 0)
     same = dict.fromkeys(kernels, True)
     for kernel in kernels.values():  # (each compiled before any round is timed)
-        kernel(*calls[0])
+        kernel(*calls[0], search_kernel.no_scratch())
     for _ in range(args.runs):
         for name, kernel in kernels.items():
             t = time.perf_counter()
-            replayed = [kernel(*call) for call in calls]
+            replayed = _replayed(kernel, calls, search_kernel.no_scratch())
             best[name] = min(best[name], time.perf_counter() - t)
-            expansions[name] = sum(int(found[-1]) for found in replayed)
-            if [_comparable(found) for found in replayed] != answers:
+            expansions[name] = sum(int(found[4]) for found in replayed)
+            if [_comparable(found[:5]) for found in replayed] != answers:
                 if name == "package":
                     raise SystemExit("a replayed search answered differently from the recorded one")
                 same[name] = False
@@ -90,6 +115,23 @@ def main() -> None:
             line += f", {best[name] / best['package']:.3f} × the package's"
             line += "" if same[name] else ", ANSWERS DIFFER (a change of search)"
         print(line)
+
+
+_RULES = 14  # (the position of `rules` among the kernel's arguments)
+
+
+def _replayed(kernel, calls, scratch):  # type: ignore[no-untyped-def]
+    """The calls made in turn, each given the node arrays the one before returned (as the planner does)."""
+    out = []
+    for call in calls:
+        found = kernel(*call, scratch)
+        scratch = found[-1]
+        out.append(found)
+    return out
+
+
+class _Enough(Exception):
+    """The calls wanted are recorded: the solve is stopped."""
 
 
 def _comparable(found):  # type: ignore[no-untyped-def]

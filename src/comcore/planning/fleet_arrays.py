@@ -62,6 +62,10 @@ class FleetArrays:
         self.ids = sorted(set(index.headings) | set(index.tracks))
         self.rank = {v: i for i, v in enumerate(self.ids)}
         self.stay = index.stay
+        #: The node arrays of the last search on this fleet, for the next to work in
+        #: (:func:`~comcore.planning.search_kernel.search`'s ``scratch``; ``None``: no search yet).
+        #: They go with the index.
+        self.scratch: tuple | None = None  # type: ignore[type-arg]
         index.ensure_built()  # (the horizon: entering the plans sets it)
         self._build()
 

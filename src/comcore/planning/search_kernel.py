@@ -26,7 +26,7 @@ from comcore.planning.array_heap import grown, grown_rows
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
-__all__ = ["search", "search_reading", "breaches_from", "violations"]
+__all__ = ["search", "search_reading", "breaches_from", "no_scratch", "violations"]
 
 _HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
 _FREE, _HOLD = 4, 5
@@ -416,10 +416,15 @@ def _grown_buckets(buckets, last, need):  # type: ignore[no-untyped-def]
     return out
 
 
+def no_scratch() -> tuple:  # type: ignore[type-arg]
+    """The ``scratch`` of a first search: none yet (:func:`_search` makes its own)."""
+    return np.empty((0, _NODE_COLUMNS), np.int64), np.empty(0, np.int64)
+
+
 @njit(cache=True)
 def search(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
-    fx, fy, after, limit, tail_checks, penalty, weight2,
+    fx, fy, after, limit, tail_checks, penalty, weight2, scratch,
 ):  # fmt: skip
     """``SpaceTimePlanner.plan``'s compiled search, in one call: from step ``t0`` of the own plan
     ``oxs, oys`` (courses ``ocourses``; her prefix is its first ``t0 + 1`` cells) on course
@@ -427,53 +432,54 @@ def search(  # type: ignore[no-untyped-def]
     (:func:`_search`, which says what the other arguments are), the plan found laid out whole,
     and its breaches.
 
-    Returns ``(found, xs, ys, breaches, expansions)``: ``found`` 0 (no plan within ``limit``; the
-    arrays empty), :data:`FOUND_GOAL` or :data:`FOUND_RESUME`; ``xs, ys`` the whole plan's cells
-    — the prefix, the moves found, and for a resumed plan the rest of ``fx, fy`` after the step it
-    resumes; ``breaches`` the plan's after the prefix (the search's count, or with ``rules``
-    off, counted along it: :func:`breaches_along`).
+    Returns ``(found, xs, ys, breaches, expansions, scratch)``: ``found`` 0 (no plan within
+    ``limit``; the arrays empty), :data:`FOUND_GOAL` or :data:`FOUND_RESUME`; ``xs, ys`` the whole
+    plan's cells — the prefix, the moves found, and for a resumed plan the rest of ``fx, fy``
+    after the step it resumes; ``breaches`` the plan's after the prefix (the search's count, or
+    with ``rules`` off, counted along it: :func:`breaches_along`). ``scratch`` is the search's
+    node arrays ``(nodes, chain)``, given to the next search to work in (:func:`_search`).
     """
-    found, xs, ys, breaches, expansions, _ = _laid_out_search(
+    found, xs, ys, breaches, expansions, _, scratch = _laid_out_search(
         fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
-        fx, fy, after, limit, tail_checks, penalty, weight2, False,
+        fx, fy, after, limit, tail_checks, penalty, weight2, scratch, False,
     )  # fmt: skip
-    return found, xs, ys, breaches, expansions
+    return found, xs, ys, breaches, expansions, scratch
 
 
 @njit(cache=True)
 def search_reading(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
-    fx, fy, after, limit, tail_checks, penalty, weight2,
+    fx, fy, after, limit, tail_checks, penalty, weight2, scratch,
 ):  # fmt: skip
     """:func:`search`, and what it read of the fleet: the cell-steps ``(t × height + y) × width + x``
     of the states it expanded, sorted, once each (``t`` capped at ``t_static``, as its closed set
     keeps them). The search asks the fleet only about the moves out of those states — the cells
     at the next step, the swaps — and, in the soft and strict modes, the vessels within range of
     them; so a change of the fleet away from them leaves its answer as it was
-    (:mod:`.last_resorts`)."""
+    (:mod:`.last_resorts`). Returns :func:`search`'s answer with the cell-steps before ``scratch``."""
     return _laid_out_search(
         fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
-        fx, fy, after, limit, tail_checks, penalty, weight2, True,
+        fx, fy, after, limit, tail_checks, penalty, weight2, scratch, True,
     )  # fmt: skip
 
 
 @njit(cache=True)
 def _laid_out_search(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
-    fx, fy, after, limit, tail_checks, penalty, weight2, reading,
+    fx, fy, after, limit, tail_checks, penalty, weight2, scratch, reading,
 ):  # fmt: skip
     """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty)."""
     if course0 == _FREE:
         eps = np.empty((0, 4), np.int32)
     else:
         eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
-    found, cells, k, npen, more, expansions, closed = _search(
+    found, cells, k, npen, more, expansions, closed, scratch = _search(
         fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
-        rules, fx, fy, after, limit, tail_checks, penalty, weight2,
+        rules, fx, fy, after, limit, tail_checks, penalty, weight2, scratch,
     )  # fmt: skip
     read = _cell_steps(closed) if reading else np.empty(0, np.int64)
     if not found:
-        return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions, read
+        return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions, read, scratch
     m = cells.shape[0]
     rest = fx.shape[0] - (k + 1) if found == FOUND_RESUME else 0
     xs, ys = np.empty(t0 + 1 + m + rest, np.int64), np.empty(t0 + 1 + m + rest, np.int64)
@@ -482,10 +488,10 @@ def _laid_out_search(  # type: ignore[no-untyped-def]
     if rest:
         xs[t0 + 1 + m :], ys[t0 + 1 + m :] = fx[k + 1 :], fy[k + 1 :]
     if found == FOUND_RESUME:
-        return found, xs, ys, npen // penalty + more, expansions, read
+        return found, xs, ys, npen // penalty + more, expansions, read, scratch
     if rules:
-        return found, xs, ys, npen // penalty, expansions, read
-    return found, xs, ys, breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps), expansions, read
+        return found, xs, ys, npen // penalty, expansions, read, scratch
+    return found, xs, ys, breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps), expansions, read, scratch
 
 
 @njit(cache=True)
@@ -510,11 +516,11 @@ def _cell_steps(closed):  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def _search(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, start, goal, start_eps, last_visit, strict, rules, fx, fy, after,
-    limit, tail_checks, penalty, weight2,
+    limit, tail_checks, penalty, weight2, scratch,
 ):  # fmt: skip
     """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
 
-    Returns ``(found, cells, k, penalty, more, expansions, closed)``: ``found`` 0 (no plan within
+    Returns ``(found, cells, k, penalty, more, expansions, closed, scratch)``: ``found`` 0 (no plan within
     ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
     ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
     ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it; infinite:
@@ -535,6 +541,13 @@ def _search(  # type: ignore[no-untyped-def]
     step asked about before (another course, another parent), and the zone walk that answers
     them was a quarter of the search's time.
 
+    Its nodes are kept in ``scratch = (nodes, chain)``, the arrays of an earlier search (their rows
+    are all written before they are read: what is left in them does not matter), grown if it
+    runs out of them and returned for the next. A crowd's last resorts make a million nodes,
+    80 bytes each, and fresh arrays of that size every search — the memory faulted in from the
+    system page by page, then copied as they doubled — were a third of their time (12 searches
+    of transit 500 on 128 × 128: 38 % of their samples in the kernel's page faults).
+
     The loop itself is :func:`_expand`; this makes its arrays and grows them between its runs
     (it stops before an expansion that might not have the room). No array is reassigned inside
     the loop, on purpose: numba counts the references of an array variable reassigned in a
@@ -544,8 +557,9 @@ def _search(  # type: ignore[no-untyped-def]
     sx, sy, course0, t0 = start
     tx, ty = goal
     fleet_size = fleet[3].shape[0]
-    nodes = np.empty((1024, _NODE_COLUMNS), np.int64)
-    chain = np.empty(1024, np.int64)  # the node closed before with the same hash (-1: none)
+    nodes, chain = scratch  # chain: the node closed before with the same key (-1: none)
+    if nodes.shape[0] < 1024 or chain.shape[0] != nodes.shape[0]:
+        nodes, chain = np.empty((1024, _NODE_COLUMNS), np.int64), np.empty(1024, np.int64)
     n_start = start_eps.shape[0]
     pool = np.empty((max(1024, 2 * n_start + 6 * fleet_size), 4), np.int32)
     pool[:n_start] = start_eps
@@ -608,8 +622,8 @@ def _search(  # type: ignore[no-untyped-def]
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
             memo = _rehashed(memo)
     if found == 0:
-        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed
-    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed
+        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed, (nodes, chain)
+    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed, (nodes, chain)
 
 
 @njit(cache=True)

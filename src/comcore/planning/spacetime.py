@@ -296,7 +296,7 @@ class SpaceTimePlanner:
         oxs, oys, ocourses = own.arrays()  # (`own.path` begins with the prefix)
         fx, fy = (oxs, oys) if follow is own.path else xy_arrays(follow if follow is not None else ())
         run = search_kernel.search if reads is None else search_kernel.search_reading
-        found, xs, ys, breaches, expansions, *read = run(
+        found, xs, ys, breaches, expansions, *read, fleet.scratch = run(
             fleet.kernel_args(),
             fleet.kernel_sizes(),
             fleet_arrays.water_of(self.grid),
@@ -319,6 +319,7 @@ class SpaceTimePlanner:
             TAIL_CHECKS,
             PENALTY,
             _WEIGHT2,
+            fleet.scratch if fleet.scratch is not None else search_kernel.no_scratch(),
         )
         self.expansions += expansions
         if reads is not None:
