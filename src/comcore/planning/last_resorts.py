@@ -93,7 +93,7 @@ class LastResorts:
     def _unread(self, kept: _Kept, me: str) -> bool:
         """Whether every plan but ``me``'s that changed since ``kept`` changed only where its search
         did not read."""
-        import numpy as np
+        import numpy as np  # (on use: the command line starts without numpy, tests/test_cli.py)
 
         now = self.index.tracks
         if now.keys() != kept.tracks.keys():

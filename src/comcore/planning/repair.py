@@ -87,6 +87,11 @@ class Work:
         self.last_resorts: LastResorts | None = None
 
     @property
+    def left(self) -> int | None:
+        """The expansions still to spend (``None``: no limit)."""
+        return None if self.limit is None else max(0, self.limit - self.spent)
+
+    @property
     def out(self) -> bool:
         return self.limit is not None and self.spent >= self.limit
 
@@ -94,8 +99,8 @@ class Work:
         self, planner: SpaceTimePlanner, vessel: Vessel, prefix: Path, *, budget: int | None = None, **kw: Any
     ) -> tuple[Path, int] | None:
         """``planner.plan`` within what is left (and ``budget``), the expansions counted."""
-        if self.limit is not None:
-            left = max(0, self.limit - self.spent)
+        left = self.left
+        if left is not None:
             budget = left if budget is None else min(budget, left)
         before = planner.expansions
         with compiled.within(True) if self.compiled_searches else nullcontext():
@@ -111,9 +116,8 @@ class Work:
         memo = self.last_resorts
         if memo is None or memo.index is not planner.index:
             return self.search(planner, vessel, (vessel.start,), strict=False, rules=False)
-        limit = planner.max_expansions
-        if self.limit is not None:
-            limit = min(limit, max(0, self.limit - self.spent))
+        left = self.left
+        limit = planner.max_expansions if left is None else min(planner.max_expansions, left)
         kept = memo.answer(planner, vessel, limit)
         if kept is not None:
             path, expansions = kept

@@ -469,10 +469,7 @@ def _laid_out_search(  # type: ignore[no-untyped-def]
     fx, fy, after, limit, tail_checks, penalty, weight2, scratch, reading,
 ):  # fmt: skip
     """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty)."""
-    if course0 == _FREE:
-        eps = np.empty((0, 4), np.int32)
-    else:
-        eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
+    eps = _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0)
     found, cells, k, npen, more, expansions, closed, scratch = _search(
         fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
         rules, fx, fy, after, limit, tail_checks, penalty, weight2, scratch,
@@ -499,11 +496,16 @@ def breaches_from(fleet, sizes, me, oxs, oys, ocourses, t0, course0, xs, ys):  #
     """The breaches :func:`search` with ``rules`` off counts along its plan ``xs, ys`` from step ``t0`` of
     the own plan ``oxs, oys`` (courses ``ocourses``) on course ``course0``: the same count, on the fleet
     as it is now."""
-    if course0 == _FREE:
-        eps = np.empty((0, 4), np.int32)
-    else:
-        eps = episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
+    eps = _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0)
     return breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps)
+
+
+@njit(cache=True)
+def _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0):  # type: ignore[no-untyped-def]
+    """Her open episodes at step ``t0`` of her plan (:func:`episodes_along`; none on a free course)."""
+    if course0 == _FREE:
+        return np.empty((0, 4), np.int32)
+    return episodes_along(fleet, sizes, me, oxs, oys, ocourses, t0)
 
 
 @njit(cache=True)

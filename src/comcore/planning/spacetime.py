@@ -155,12 +155,7 @@ class SpaceTimePlanner:
             self._near_memo.clear()
             self._memo_version = self.index.version
         t0 = len(prefix) - 1
-        mine = self.index.tracks.get(self.exclude) if self.exclude is not None else None
-        if mine is not None and mine.path[: t0 + 1] == prefix:
-            own = mine  # the prefix of her current plan: its courses up to t0 are the same
-        else:
-            own = Track(prefix, vessel.heading, self.at_goal)
-        course = own.course(t0) if (t0 > 0 or vessel.heading is not None) else None
+        own, course = self._own(vessel, prefix)
         limit = self.max_expansions if budget is None else min(budget, self.max_expansions)
         if compiled.on():  # the same search, move for move (search_kernel)
             return self._compiled(vessel, prefix, own, course, strict, follow, after, limit, rules, reads)
@@ -335,9 +330,7 @@ class SpaceTimePlanner:
         ``path``, on the fleet as it is now (compiled: :func:`~comcore.planning.search_kernel.breaches_from`)."""
         k = compiled.loops()
         fleet = k.fleet_arrays.arrays_of(self.index, (self.grid.width, self.grid.height))
-        mine = self.index.tracks.get(self.exclude) if self.exclude is not None else None
-        own = mine if mine is not None and mine.path[0] == path[0] else Track(path[:1], vessel.heading, self.at_goal)
-        course = own.course(0) if vessel.heading is not None else None
+        own, course = self._own(vessel, path[:1])
         xs, ys = xy_arrays(path)
         return int(
             k.search_kernel.breaches_from(
@@ -351,6 +344,17 @@ class SpaceTimePlanner:
                 ys,
             )  # fmt: skip
         )
+
+    def _own(self, vessel: Vessel, prefix: Path) -> tuple[Track, Heading | None]:
+        """Her plan as the search starts from it — her current one if it begins with ``prefix`` (its
+        courses up to the prefix's end are the same), else the prefix alone — and her course at
+        the prefix's end (``None``: free, a start with no heading)."""
+        t0 = len(prefix) - 1
+        mine = self.index.tracks.get(self.exclude) if self.exclude is not None else None
+        own = (
+            mine if mine is not None and mine.path[: t0 + 1] == prefix else Track(prefix, vessel.heading, self.at_goal)
+        )
+        return own, (own.course(t0) if (t0 > 0 or vessel.heading is not None) else None)
 
     def _tail_clear(
         self, eps: Episodes, cell: Cell, h: int, t: int, tail: Path, goal: Cell, strict: bool
