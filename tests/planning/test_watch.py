@@ -2,7 +2,7 @@
 
 from types import SimpleNamespace
 
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from comcore.model import AtGoal, Heading
@@ -149,6 +149,14 @@ def test_vectorised_conflict_test_agrees_with_the_scan(fleet, at_goal, vectorise
     st.integers(min_value=0, max_value=20),
     st.sampled_from(list(AtGoal)),
     st.sampled_from(MODES),
+)
+# Found by Hypothesis: under stay, `a` moored early at (1, 0) is met there at step 2 by `b`, who
+# arrives later; each mover was judged only to her own horizon, so the meeting was missed.
+@example(
+    {"a": ((0, 0),), "b": ((0, 0),)}, {"a": ((1, 0),), "b": ((0, 1), (1, 1), (1, 0))}, set(), 4, AtGoal.STAY, "compiled"
+)
+@example(
+    {"a": ((0, 0),), "b": ((0, 0),)}, {"a": ((1, 0),), "b": ((0, 1), (1, 1), (1, 0))}, set(), 4, AtGoal.STAY, "python"
 )
 def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified, until, at_goal, mode):
     """`earliest_if` answers what entering the change and asking `earliest` would (up to `until`),
