@@ -355,27 +355,40 @@ _NODE_COLUMNS, _NEXT = 10, 9
 
 
 @njit(cache=True, inline="always")
-def _push(buckets, runs, nodes, state, b, sub, c):  # type: ignore[no-untyped-def]
+def _push(buckets, hints, runs, nodes, state, b, sub, c):  # type: ignore[no-untyped-def]
     """Node ``c`` into the open list with the key ``(b, sub)``, after the nodes of the same key.
 
     The open list is a bucket queue: ``buckets[b]`` (``b``: twice ``f``, less the search's lowest)
     is the first of the bucket's runs, in ``sub`` order (``runs`` rows: sub, first node, last
     node, next run), each run the bucket's nodes of one ``sub``, first in first out through the
-    nodes' ``_NEXT`` column. The buckets after ``state[_LAST_BUCKET]`` are not cleared yet."""
+    nodes' ``_NEXT`` column. The buckets after ``state[_LAST_BUCKET]`` are not cleared yet.
+
+    ``hints[b]`` is the run of bucket ``b`` pushed to last (-1: none; :func:`_pop` clears it when
+    that run goes): the walk to the key's place starts there when its ``sub`` is not above the
+    key's. A crowd's buckets hold dozens of runs, and the walk from the first took 2.25 steps a
+    push on transit 200 on 64 × 64 (0.09 from the hint); the runs and their order are the same."""
     last = state[_LAST_BUCKET]
     if b > last:
         for q in range(last + 1, b + 1):
             buckets[q] = -1
+            hints[q] = -1
         state[_LAST_BUCKET] = b
     if b < state[_CURSOR]:
         state[_CURSOR] = b
     nodes[c, _NEXT] = -1
     prev, s = -1, buckets[b]
+    hint = hints[b]
+    if hint >= 0 and runs[hint, 0] <= sub:
+        if runs[hint, 0] == sub:
+            s = hint
+        else:
+            prev, s = hint, runs[hint, 3]
     while s >= 0 and runs[s, 0] < sub:
         prev, s = s, runs[s, 3]
     if s >= 0 and runs[s, 0] == sub:
         nodes[runs[s, 2], _NEXT] = c
         runs[s, 2] = c
+        hints[b] = s
     else:
         r = state[_FREE_RUN]
         if r >= 0:
@@ -388,10 +401,11 @@ def _push(buckets, runs, nodes, state, b, sub, c):  # type: ignore[no-untyped-de
             buckets[b] = r
         else:
             runs[prev, 3] = r
+        hints[b] = r
 
 
 @njit(cache=True, inline="always")
-def _pop(buckets, runs, nodes, state):  # type: ignore[no-untyped-def]
+def _pop(buckets, hints, runs, nodes, state):  # type: ignore[no-untyped-def]
     """The first node of the open list (not empty), taken out."""
     b = state[_CURSOR]
     while buckets[b] < 0:  # (a bucket up to the last one is not empty)
@@ -401,6 +415,8 @@ def _pop(buckets, runs, nodes, state):  # type: ignore[no-untyped-def]
     n = runs[s, 1]
     if n == runs[s, 2]:  # the run's last node: the run goes
         buckets[b] = runs[s, 3]
+        if hints[b] == s:
+            hints[b] = -1
         runs[s, 3] = state[_FREE_RUN]
         state[_FREE_RUN] = s
     else:
@@ -577,6 +593,7 @@ def _search(  # type: ignore[no-untyped-def]
     rise = 2 + weight2 + (6 * penalty * fleet_size if rules and not strict else 0)
     b0, sub0 = (0, -t0) if endless else (2 * t0 + weight2 * h0 - low, h0)
     buckets = np.empty(2 * (b0 + rise + 1), np.int64)
+    hints = np.empty(buckets.shape[0], np.int64)
     runs = np.empty((64, 4), np.int64)  # (small: a handful live in a bucket; grown when short)
     closed = np.full((1024, 2), -1, np.int64)  # the closed set: (cell, course, step) -> the last node closed there
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
@@ -597,15 +614,15 @@ def _search(  # type: ignore[no-untyped-def]
     state = np.zeros(_STATE_SIZE, np.int64)
     state[_COUNT], state[_TOP] = 1, n_start
     state[_CURSOR], state[_LAST_BUCKET], state[_FREE_RUN], state[_RUNS] = b0, -1, -1, 0
-    _push(buckets, runs, nodes, state, b0, sub0, 0)
+    _push(buckets, hints, runs, nodes, state, b0, sub0, 0)
     state[_SIZE] = 1
     state[_CHECKS] = tail_checks if n_resume > 0 and rules else 0
     state[_BLOCKED_TO] = after
     while True:
         found, c, best, npen, more = _expand(
             fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
-            fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next,
-            memo, store, state,
+            fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at,
+            resume_next, memo, store, state,
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
@@ -615,6 +632,7 @@ def _search(  # type: ignore[no-untyped-def]
             runs = grown_rows(runs, state[_RUNS], 0)
         if state[_LAST_BUCKET] + rise + 1 > buckets.shape[0]:
             buckets = _grown_buckets(buckets, state[_LAST_BUCKET], state[_LAST_BUCKET] + rise + 1)
+            hints = _grown_buckets(hints, state[_LAST_BUCKET], buckets.shape[0])
         if state[_TOP] + 6 * fleet_size > pool.shape[0]:
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
@@ -631,8 +649,8 @@ def _search(  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def _expand(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules, fx, fy,
-    limit, penalty, weight2, nodes, chain, pool, near, buckets, runs, closed, resume_at, resume_next, memo, store,
-    state,
+    limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at, resume_next, memo,
+    store, state,
 ):  # fmt: skip
     """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
@@ -645,7 +663,7 @@ def _expand(  # type: ignore[no-untyped-def]
     )  # fmt: skip
     water, fx, fy, near, pool = borrowed(water), borrowed(fx), borrowed(fy), borrowed(near), borrowed(pool)
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
-    buckets, runs = borrowed(buckets), borrowed(runs)
+    buckets, hints, runs = borrowed(buckets), borrowed(hints), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
     memo, store = borrowed(memo), borrowed(store)
     width, height = water.shape
@@ -666,7 +684,7 @@ def _expand(  # type: ignore[no-untyped-def]
         ):
             found = _NEED_ROOM
             break
-        n = _pop(buckets, runs, nodes, state)
+        n = _pop(buckets, hints, runs, nodes, state)
         size -= 1
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
@@ -780,10 +798,10 @@ def _expand(  # type: ignore[no-untyped-def]
             count += 1
             g = t + 1 + npen
             if endless:
-                _push(buckets, runs, nodes, state, 0, -g, c)
+                _push(buckets, hints, runs, nodes, state, 0, -g, c)
             else:
                 hh = max(abs(nx - tx) + abs(ny - ty), t_min - t - 1)
-                _push(buckets, runs, nodes, state, 2 * g + weight2 * hh - low, hh, c)
+                _push(buckets, hints, runs, nodes, state, 2 * g + weight2 * hh - low, hh, c)
             size += 1
         if found > 0:
             break
