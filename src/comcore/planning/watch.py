@@ -155,35 +155,29 @@ class ProblemWatch:
         # takes in every changed plan's end, the other movers' too (a mover moored early is met by
         # one that arrives later: judged to her own horizon only, that meeting was missed).
         moored_to = max([index.horizon, *(tr.end + 1 for tr in changed.values())]) if index.stay else None
+        lasts = [min(changed[v].end if moored_to is None else moored_to, last_step) for v in movers]
         if movers and compiled.on() and all(v in tracks for v in movers):
-            problem = self._trial_compiled(changed, movers, certified, last_step, moored_to)
+            problem = self._trial_compiled(changed, movers, certified, lasts)
             if problem is not None:
                 found.append(problem)
         else:
-            found.extend(self._trial_python(changed, movers, certified, last_step, moored_to))
+            found.extend(self._trial_python(changed, movers, certified, lasts))
         if not found:
             return None
         best = min(found, key=_order)
         return best if best.key[0] <= until else None
 
     def _trial_python(
-        self,
-        changed: Mapping[str, Track],
-        movers: list[str],
-        certified: Set[str],
-        last_step: int,
-        moored_to: int | None,
+        self, changed: Mapping[str, Track], movers: list[str], certified: Set[str], lasts: list[int]
     ) -> Iterator[Problem]:
         """For :meth:`earliest_if`: each pair's first problem of the changed vessels (``movers``, in
-        order) on their trial tracks up to ``last_step`` — with the others as they are, and with each
-        other as they would be (not two certified ones). ``moored_to``: under stay, the horizon with
-        the trial entered (else ``None``: a vessel is there to her plan's end)."""
+        order) on their trial tracks, mover ``i`` up to her step ``lasts[i]`` — with the others as
+        they are, and with each other as they would be (not two certified ones)."""
         index = self.index
         tracks = index.tracks
         for i, v in enumerate(movers):
             tr = changed[v]
-            last = tr.end if moored_to is None else moored_to
-            window = range(min(last, last_step) + 1)
+            window = range(lasts[i] + 1)
             steps = _in_range_steps_of(index, v, tr, window, {}, skip=changed)  # the others as they are
             for t in window:  # and the other changed vessels as they would be
                 c = tr.cell(t)
@@ -202,12 +196,7 @@ class ProblemWatch:
                     yield problem
 
     def _trial_compiled(
-        self,
-        changed: Mapping[str, Track],
-        movers: list[str],
-        certified: Set[str],
-        last_step: int,
-        moored_to: int | None,
+        self, changed: Mapping[str, Track], movers: list[str], certified: Set[str], lasts: list[int]
     ) -> Problem | None:
         """For :meth:`earliest_if`: the first problem of the pairs :meth:`_trial_python` judges, in one
         compiled call (:func:`look_kernel.trial_first_problem`)."""
@@ -218,7 +207,6 @@ class ProblemWatch:
         arrays = [tr.arrays() for tr in trials]
         xs, ys, cs = (np.concatenate([a[i] for a in arrays]) for i in range(3))
         offsets = np.array([0, *accumulate(tr.end + 1 for tr in trials)], np.int64)
-        lasts = [min(tr.end if moored_to is None else moored_to, last_step) for tr in trials]
         found, a, b, row = k.look_kernel.trial_first_problem(
             fleet.kernel_args(), fleet.kernel_sizes(), index.stay, np.array([fleet.rank[v] for v in movers], np.int64),
             xs, ys, cs, offsets, np.array(lasts, np.int64), np.array([v in certified for v in movers], np.bool_),
