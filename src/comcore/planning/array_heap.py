@@ -6,7 +6,8 @@ whatever their shapes). (The space-time search keeps its open list as a bucket q
 ``search_kernel._push``.)
 
 Also the compiled loops' one way of growing an array that is full: :func:`grown` (1-d, doubled)
-and :func:`grown_rows` (2-d, its first rows kept).
+and :func:`grown_rows` (2-d, its first rows kept); and :func:`sorted_unique`, ``np.unique`` of
+non-negative integers by radix sort.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["before", "sift_up", "sift_down", "grown", "grown_rows"]
+__all__ = ["before", "sift_up", "sift_down", "grown", "grown_rows", "sorted_unique"]
 
 
 @njit(cache=True, inline="always")
@@ -64,3 +65,47 @@ def grown_rows(a, n, need):  # type: ignore[no-untyped-def]
     out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
     out[:n] = a[:n]
     return out
+
+
+#: :func:`sorted_unique` sorts by digits of at most this many bits (a count table of 8 192 rows: 64 KB).
+_DIGIT_BITS = 13
+
+
+@njit(cache=True)
+def sorted_unique(a):  # type: ignore[no-untyped-def]
+    """``np.unique(a)`` of a 1-d array of non-negative integers: its values sorted, once each — by a
+    least-significant-digit radix sort (as few passes as the largest value needs, each of equal
+    digits), then one pass for the repeats. A last resort's closed set is millions of keys in hash
+    order, and numba's quicksort of them was a sixth of a crowd's solve (transit 500 on 128 × 128
+    without land, 15 % of its samples in the sort's partition); 3 million keys sort 4–5 times faster
+    this way (docs/bench.md)."""
+    n = a.shape[0]
+    if n == 0:
+        return a.copy()
+    hi = a.max()
+    bits = 1
+    while (hi >> bits) > 0:
+        bits += 1
+    passes = (bits + _DIGIT_BITS - 1) // _DIGIT_BITS
+    digit = (bits + passes - 1) // passes
+    mask = (1 << digit) - 1
+    src, dst = a.copy(), np.empty_like(a)
+    count = np.empty(mask + 2, np.int64)
+    for p in range(passes):
+        shift = p * digit
+        count[:] = 0
+        for i in range(n):
+            count[((src[i] >> shift) & mask) + 1] += 1
+        for d in range(mask + 1):
+            count[d + 1] += count[d]
+        for i in range(n):
+            d = (src[i] >> shift) & mask
+            dst[count[d]] = src[i]
+            count[d] += 1
+        src, dst = dst, src
+    m = 0
+    for i in range(n):
+        if m == 0 or src[i] != dst[m - 1]:
+            dst[m] = src[i]
+            m += 1
+    return dst[:m].copy()

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from comcore.planning.array_heap import grown, grown_rows
+from comcore.planning.array_heap import grown, grown_rows, sorted_unique
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
 
@@ -528,7 +528,7 @@ def _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0):  # type:
 def _cell_steps(closed):  # type: ignore[no-untyped-def]
     """The cell-steps of the keys of a closed set ((cell-step) × 8 + course), sorted, once each."""
     used = closed[:, 1] >= 0
-    return np.unique(closed[used, 0] >> 3)
+    return sorted_unique(closed[used, 0] >> 3)
 
 
 @njit(cache=True)
