@@ -17,7 +17,8 @@ the fleet arrays megabytes).
 
 ``--variant FILE`` (repeatable): a modified copy of ``src/comcore/planning/search_kernel.py``
 saved anywhere under a name of its own (``FILE``'s folder is put on ``sys.path`` and the file
-imported by its name: numba's cache needs an importable module). The package's kernel and
+imported by its name: numba's cache needs an importable module; its own ``no_scratch`` gives its
+first node arrays, whatever their type). The package's kernel and
 each variant are then run in turn, round after round in this one process, each keeping its
 best round: on this shared machine that compares two kernels to 1–2 % (a copy of the
 package's kernel measured 1.5 % from it), where fresh processes a minute apart differ by
@@ -86,19 +87,21 @@ def main() -> None:
     if not calls:
         raise SystemExit(f"{args.instance}: no search of that kind to replay")
     kernels = {"package": search}
+    fresh = {"package": search_kernel.no_scratch}  # (a variant may keep its nodes in other arrays)
     for file in args.variant:
         path = Path(file).resolve()
         sys.path.insert(0, str(path.parent))
-        kernels[path.name] = importlib.import_module(path.stem).search
+        module = importlib.import_module(path.stem)
+        kernels[path.name], fresh[path.name] = module.search, module.no_scratch
     best = dict.fromkeys(kernels, float("inf"))
     expansions = dict.fromkeys(kernels, 0)
     same = dict.fromkeys(kernels, True)
-    for kernel in kernels.values():  # (each compiled before any round is timed)
-        kernel(*calls[0], search_kernel.no_scratch())
+    for name, kernel in kernels.items():  # (each compiled before any round is timed)
+        kernel(*calls[0], fresh[name]())
     for _ in range(args.runs):
         for name, kernel in kernels.items():
             t = time.perf_counter()
-            replayed = _replayed(kernel, calls, search_kernel.no_scratch())
+            replayed = _replayed(kernel, calls, fresh[name]())
             best[name] = min(best[name], time.perf_counter() - t)
             expansions[name] = sum(int(found[4]) for found in replayed)
             if [_comparable(found[:5]) for found in replayed] != answers:

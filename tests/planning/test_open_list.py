@@ -25,7 +25,7 @@ def _queue(n):  # type: ignore[no-untyped-def]
     buckets = np.empty(64, np.int64)
     hints = np.empty(64, np.int64)
     runs = np.empty((n + 1, 4), np.int64)
-    nodes = np.zeros((n + 1, sk._NODE_COLUMNS), np.int64)
+    nodes = np.zeros((n + 1, sk._NODE_COLUMNS), np.int32)  # (as the search's)
     state = np.zeros(sk._STATE_SIZE, np.int64)
     state[sk._CURSOR], state[sk._LAST_BUCKET], state[sk._FREE_RUN], state[sk._RUNS] = 0, -1, -1, 0
     return buckets, hints, runs, nodes, state

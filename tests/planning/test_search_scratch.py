@@ -48,8 +48,8 @@ def _answer(found):
 
 def _garbage(rows, seed):
     rng = np.random.default_rng(seed)
-    nodes = rng.integers(-(2**40), 2**40, size=(rows, 10), dtype=np.int64)
-    return nodes, rng.integers(-(2**40), 2**40, size=rows, dtype=np.int64)
+    nodes = rng.integers(-(2**31), 2**31, size=(rows, 10), dtype=np.int32)  # (as no_scratch's: int32)
+    return nodes, rng.integers(-(2**31), 2**31, size=rows, dtype=np.int32)
 
 
 def test_a_search_answers_the_same_in_any_scratch(searches):

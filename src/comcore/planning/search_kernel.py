@@ -350,8 +350,16 @@ _NEED_ROOM = -1
 _COUNT_BITS = 24  # a memo's value: the offset of its vessels in the store, then how many (< 2**24)
 _COUNT_MASK = (1 << _COUNT_BITS) - 1
 # The nodes' columns: x, y, course, t, penalty, parent, eps start, eps count (-1: not judged yet),
-# episodes in the key, the next node in its run of the open list (-1: the last).
+# episodes in the key, the next node in its run of the open list (-1: the last). int32, as the chain
+# of the closed set: 40 bytes a node (a crowd's last resort makes millions). A search stops, with
+# no plan, before it would number a node beyond int32 (:data:`_MOST_NODES`: 2**31 rows, 80 GB).
 _NODE_COLUMNS, _NEXT = 10, 9
+_MOST_NODES = 1 << 31
+# A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
+# with that key: a state with no open episodes is dominated by that one if hers are none too,
+# without reading her row (a crowd's searches: a node read from memory far away at most pops).
+_NODE_BITS = 32
+_NODE_MASK = (1 << _NODE_BITS) - 1
 
 
 @njit(cache=True, inline="always")
@@ -434,7 +442,7 @@ def _grown_buckets(buckets, last, need):  # type: ignore[no-untyped-def]
 
 def no_scratch() -> tuple:  # type: ignore[type-arg]
     """The ``scratch`` of a first search: none yet (:func:`_search` makes its own)."""
-    return np.empty((0, _NODE_COLUMNS), np.int64), np.empty(0, np.int64)
+    return np.empty((0, _NODE_COLUMNS), np.int32), np.empty(0, np.int32)
 
 
 @njit(cache=True)
@@ -562,7 +570,7 @@ def _search(  # type: ignore[no-untyped-def]
     Its nodes are kept in ``scratch = (nodes, chain)``, the arrays of an earlier search (their rows
     are all written before they are read: what is left in them does not matter), grown if it
     runs out of them and returned for the next. A crowd's last resorts make a million nodes,
-    80 bytes each, and fresh arrays of that size every search — the memory faulted in from the
+    80 bytes each then (40 now), and fresh arrays of that size every search — the memory faulted in from the
     system page by page, then copied as they doubled — were a third of their time (12 searches
     of transit 500 on 128 × 128: 38 % of their samples in the kernel's page faults).
 
@@ -577,7 +585,7 @@ def _search(  # type: ignore[no-untyped-def]
     fleet_size = fleet[3].shape[0]
     nodes, chain = scratch  # chain: the node closed before with the same key (-1: none)
     if nodes.shape[0] < 1024 or chain.shape[0] != nodes.shape[0]:
-        nodes, chain = np.empty((1024, _NODE_COLUMNS), np.int64), np.empty(1024, np.int64)
+        nodes, chain = np.empty((1024, _NODE_COLUMNS), np.int32), np.empty(1024, np.int32)
     n_start = start_eps.shape[0]
     pool = np.empty((max(1024, 2 * n_start + 6 * fleet_size), 4), np.int32)
     pool[:n_start] = start_eps
@@ -596,6 +604,7 @@ def _search(  # type: ignore[no-untyped-def]
     hints = np.empty(buckets.shape[0], np.int64)
     runs = np.empty((64, 4), np.int64)  # (small: a handful live in a bucket; grown when short)
     closed = np.full((1024, 2), -1, np.int64)  # the closed set: (cell, course, step) -> the last node closed there
+    # (and how many episodes are in her key: _NODE_BITS)
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
     rows = 8
     while rows < 2 * fx.shape[0]:
@@ -627,6 +636,9 @@ def _search(  # type: ignore[no-untyped-def]
         if found != _NEED_ROOM:
             break
         if state[_COUNT] + 5 > nodes.shape[0]:
+            if nodes.shape[0] >= _MOST_NODES:  # (no node number left in int32: no plan)
+                found = 0
+                break
             nodes, chain = grown_rows(nodes, state[_COUNT], 0), grown(chain)
         if state[_RUNS] + 5 > runs.shape[0]:
             runs = grown_rows(runs, state[_RUNS], 0)
@@ -703,10 +715,13 @@ def _expand(  # type: ignore[no-untyped-def]
         skey = ((tf * height + y) * width + x) * 8 + h  # (cell, course, step): one key for each
         nodes[n, 8] = n_key
         row = _slot(closed, skey)
-        m = closed[row, 1]
-        first_m = m
-        dup = False
-        while m >= 0:  # the states closed with this key: one that binds no more makes this one redundant
+        packed = closed[row, 1]
+        first_m = packed & _NODE_MASK if packed >= 0 else -1
+        # The states closed with this key: one that binds no more makes this one redundant. With no
+        # open episodes both, the last one does, unread (_dominates: equal counts and no episode).
+        dup = packed >= 0 and n_key == 0 and (packed >> _NODE_BITS) == 0
+        m = -1 if dup else first_m
+        while m >= 0:
             if _dominates(pool, nodes, m, e0, n_key):
                 dup = True
                 break
@@ -716,7 +731,7 @@ def _expand(  # type: ignore[no-untyped-def]
         chain[n] = first_m
         if first_m < 0:
             n_closed += 1
-        closed[row, 0], closed[row, 1] = skey, n
+        closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
         expansions += 1
         for o in range(5):
             if h == _FREE:
