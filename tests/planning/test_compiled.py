@@ -286,6 +286,34 @@ def _both(planner_of, vessel, prefix, **kw):
     return out
 
 
+@pytest.mark.parametrize("mode", ["strict", "safety"])
+def test_a_search_that_asks_for_its_memory_ahead_is_the_same_compiled(mode):
+    """A search whose closed set outgrows :data:`search_kernel._PREFETCH_FROM` rows asks for the rows
+    of the nodes it will pop next ahead of time (:mod:`comcore.planning.prefetch`): a hint, so the same
+    expansions as the Python loop. ``b`` snakes over the top of the area for 300 steps and moors on
+    ``a``'s goal: under ``stay`` that goal is never free, so ``a``'s search floods the space-time
+    volume (every ``f`` infinite) until its budget is spent."""
+    side = 30
+    snake = [(x if (29 - y) % 2 == 0 else side - 1 - x, y) for y in range(29, 19, -1) for x in range(side)]
+    down = [(snake[-1][0], y) for y in range(19, 9, -1)]
+    across = [(x, 10) for x in range(1, 16)]  # (the snake's last row runs west: it ends at x = 0)
+    b_path = tuple(snake + down + across)
+    assert b_path[-1] == (15, 10)
+    a = Vessel("a", (2, 5), (15, 10), Heading.E)
+    b = Vessel("b", b_path[0], (15, 10), Heading.E)
+    headings = {"a": a.heading, "b": b.heading}
+    index = FleetIndex(AtGoal.STAY, headings, {"a": ((2, 5), (3, 5)), "b": b_path})
+    kw = {"strict": mode == "strict", "rules": mode != "safety", "budget": 12_000}
+    planner = functools.partial(spacetime.SpaceTimePlanner, Grid(side, side), index, headings, AtGoal.STAY, exclude="a")
+    with path_arrays.kept():
+        python, fast = _both(planner, a, ((2, 5),), **kw)
+    assert fast == python
+    assert python[0] is None and python[1] == 12_000
+    # (12 000 states closed, of 900 cells × 5 courses × 340 steps, each one key: the closed set, a power
+    # of two of at least twice its states' rows, is 32 768 rows, so the search asked ahead from 8 192 on)
+    assert 2 * (12_000 + 1) > search_kernel._PREFETCH_FROM // 2
+
+
 @settings(max_examples=300, deadline=None)
 @given(
     st.integers(0, 10_000),

@@ -25,6 +25,7 @@ from numba import njit
 from comcore.planning.array_heap import grown, grown_rows, sorted_unique
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
+from comcore.planning.prefetch import prefetch
 
 __all__ = ["search", "search_reading", "breaches_from", "no_scratch", "violations"]
 
@@ -322,12 +323,18 @@ def _slot(table, key):  # type: ignore[no-untyped-def]
     """The row of ``key`` in an open-addressing table of ``(key, value)`` rows (value -1: a free row), or
     the free row where it would go. The table's length is a power of two, never more than half full."""
     mask = table.shape[0] - 1
-    # Fibonacci hashing: the keys are dense (neighbouring cells and steps), which linear probing would
-    # crowd into runs; the product's high bits spread them (unsigned, so that it wraps).
-    i = np.int64((np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)) >> np.uint64(32)) & mask
+    i = _first_row(table, key)
     while table[i, 1] >= 0 and table[i, 0] != key:
         i = (i + 1) & mask
     return i
+
+
+@njit(cache=True, inline="always")
+def _first_row(table, key):  # type: ignore[no-untyped-def]
+    """The row where :func:`_slot`'s probe for ``key`` starts. Fibonacci hashing: the keys are dense
+    (neighbouring cells and steps), which linear probing would crowd into runs; the product's high
+    bits spread them (unsigned, so that it wraps)."""
+    return np.int64((np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)) >> np.uint64(32)) & (table.shape[0] - 1)
 
 
 @njit(cache=True)
@@ -355,6 +362,9 @@ _COUNT_MASK = (1 << _COUNT_BITS) - 1
 # no plan, before it would number a node beyond int32 (:data:`_MOST_NODES`: 2**31 rows, 80 GB).
 _NODE_COLUMNS, _NEXT = 10, 9
 _MOST_NODES = 1 << 31
+#: From a closed set of this many rows (512 KB: beyond the core's own caches) the search asks for the
+#: memory of the nodes it will pop next ahead of time (:mod:`.prefetch`; see :func:`_expand`).
+_PREFETCH_FROM = 1 << 15
 # A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
 # with that key: a state with no open episodes is dominated by that one if hers are none too,
 # without reading her row (a crowd's searches: a node read from memory far away at most pops).
@@ -684,6 +694,9 @@ def _expand(  # type: ignore[no-untyped-def]
     expansions, checks, blocked_to, n_closed = state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED]
     store_top, n_memo = state[_STORE_TOP], state[_MEMO]
     found, found_node, found_k, found_pen, found_more = 0, -1, -1, 0, 0
+    ahead = closed.shape[0] >= _PREFETCH_FROM  # (a small search's tables are in the cache already)
+    node_base, node_row, closed_base = nodes.ctypes.data, nodes.strides[0], closed.ctypes.data
+    head_base, head_item, horizon = fleet[5].ctypes.data, fleet[5].itemsize, sizes[3]
     while size > 0 and expansions < limit:
         if (
             count + 5 > nodes.shape[0]
@@ -698,6 +711,9 @@ def _expand(  # type: ignore[no-untyped-def]
             break
         n = _pop(buckets, hints, runs, nodes, state)
         size -= 1
+        if ahead:  # the nodes after it in its run, mostly the next to pop: see _ask_ahead
+            _ask_ahead(nodes, n, node_base, node_row, closed, closed_base, head_base, head_item, sizes, horizon,
+                       t_static, width, height)  # fmt: skip
         x, y, h, t, pen, parent = nodes[n, 0], nodes[n, 1], nodes[n, 2], nodes[n, 3], nodes[n, 4], nodes[n, 5]
         if nodes[n, 7] < 0:  # a move whose rules were left until now (strict mode): judge it
             p = parent
@@ -824,6 +840,34 @@ def _expand(  # type: ignore[no-untyped-def]
     state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED] = expansions, checks, blocked_to, n_closed
     state[_STORE_TOP], state[_MEMO] = store_top, n_memo
     return found, found_node, found_k, found_pen, found_more
+
+
+@njit(cache=True, inline="always")
+def _ask_ahead(
+    nodes, n, node_base, node_row, closed, closed_base, head_base, head_item, sizes, horizon, t_static, width, height
+):  # type: ignore[no-untyped-def]
+    """Just after node ``n`` is popped: ask for the memory of the nodes after it in its run (mostly
+    the next to pop, unless a push comes before them) — the row of the third after it, and for the
+    second, whose row was asked for two pops ago, the row of the closed set where her probe starts
+    and the head of her cell's zone list at her next step (what judging her moves reads first). A
+    crowd's search reads those from memory, not cache, at every pop; asked for ahead they arrive
+    while the pops before them work (12 last resorts of transit 500 on 128 × 128: 0.68 × the time;
+    docs/bench.md). Nothing is read but the rows of ``n`` and of the two after it, in cache by then."""
+    a = nodes[n, _NEXT]
+    if a >= 0:
+        a = nodes[a, _NEXT]
+    if a < 0:
+        return
+    b = nodes[a, _NEXT]
+    if b < 0:
+        return
+    c = nodes[b, _NEXT]
+    if c >= 0:
+        prefetch(node_base + c * node_row)
+    bx, by, bt = nodes[b, 0], nodes[b, 1], nodes[b, 3]
+    tb = bt if bt < t_static else t_static
+    prefetch(closed_base + _first_row(closed, ((tb * height + by) * width + bx) * 8 + nodes[b, 2]) * 16)
+    prefetch(head_base + zone_of(sizes, bx, by, bt + 1 if bt + 1 < horizon else horizon) * head_item)
 
 
 @njit(cache=True)
