@@ -289,8 +289,10 @@ def _both(planner_of, vessel, prefix, **kw):
 @pytest.mark.parametrize("mode", ["strict", "safety"])
 def test_a_search_that_asks_for_its_memory_ahead_is_the_same_compiled(mode):
     """A search whose closed set outgrows :data:`search_kernel._PREFETCH_FROM` rows asks for the rows
-    of the nodes it will pop next ahead of time (:mod:`comcore.planning.prefetch`): a hint, so the same
-    expansions as the Python loop. ``b`` snakes over the top of the area for 300 steps and moors on
+    of the nodes it will pop next ahead of time (:mod:`comcore.planning.prefetch`), and one with the
+    rules left out then keeps the closed keys as bits too (:data:`search_kernel._DENSE_ROW_BYTES`: here
+    from 4 096 rows) and makes no move into a closed state: the same expansions as the Python loop.
+    ``b`` snakes over the top of the area for 300 steps and moors on
     ``a``'s goal: under ``stay`` that goal is never free, so ``a``'s search floods the space-time
     volume (every ``f`` infinite) until its budget is spent."""
     side = 30

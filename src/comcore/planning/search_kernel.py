@@ -365,6 +365,13 @@ _MOST_NODES = 1 << 31
 #: From a closed set of this many rows (512 KB: beyond the core's own caches) the search asks for the
 #: memory of the nodes it will pop next ahead of time (:mod:`.prefetch`; see :func:`_expand`).
 _PREFETCH_FROM = 1 << 15
+#: A search with the rules left out keeps, once its closed set takes an eighth as many bytes (16 a row),
+#: a bit for each key ``(cell, course, step)`` closed by a state with no open episodes (all of them but
+#: the start's): one byte a cell and step up to the fleet's standing still (256 × 256 cells and 600
+#: steps: 39 MB, kept from 2**19 rows, some 250 000 states, whose nodes take 40 MB). A move into such a
+#: state is not made at all — its pop would drop it — and a pop of one is dropped without probing the
+#: closed set (:func:`_expand`).
+_DENSE_ROW_BYTES = 16 * 8
 # A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
 # with that key: a state with no open episodes is dominated by that one if hers are none too,
 # without reading her row (a crowd's searches: a node read from memory far away at most pops).
@@ -630,6 +637,8 @@ def _search(  # type: ignore[no-untyped-def]
         n_resume += 1
     memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
+    dense = np.zeros(1, np.uint8)  # (one byte: not kept yet; see _DENSE_ROW_BYTES)
+    dense_size = max(2, ((t_static + 1) * water.shape[1] * width * 8 + 7) >> 3)
     state = np.zeros(_STATE_SIZE, np.int64)
     state[_COUNT], state[_TOP] = 1, n_start
     state[_CURSOR], state[_LAST_BUCKET], state[_FREE_RUN], state[_RUNS] = b0, -1, -1, 0
@@ -641,7 +650,7 @@ def _search(  # type: ignore[no-untyped-def]
         found, c, best, npen, more = _expand(
             fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
             fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at,
-            resume_next, memo, store, state,
+            resume_next, memo, store, dense, state,
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
@@ -659,6 +668,8 @@ def _search(  # type: ignore[no-untyped-def]
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
             closed = _rehashed(closed)
+            if not rules and dense.shape[0] == 1 and closed.shape[0] * _DENSE_ROW_BYTES >= dense_size:
+                dense = _dense_of(closed, nodes, chain, dense_size)
         if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
             store = grown(store)
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
@@ -672,7 +683,7 @@ def _search(  # type: ignore[no-untyped-def]
 def _expand(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules, fx, fy,
     limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at, resume_next, memo,
-    store, state,
+    store, dense, state,
 ):  # fmt: skip
     """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
@@ -687,7 +698,8 @@ def _expand(  # type: ignore[no-untyped-def]
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
     buckets, hints, runs = borrowed(buckets), borrowed(hints), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
-    memo, store = borrowed(memo), borrowed(store)
+    memo, store, dense = borrowed(memo), borrowed(store), borrowed(dense)
+    dense_on = dense.shape[0] > 1  # (rules off, a large search: _DENSE_ROW_BYTES)
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
     size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
@@ -730,6 +742,8 @@ def _expand(  # type: ignore[no-untyped-def]
         n_key = n_eps if t < t_static else 0
         skey = ((tf * height + y) * width + x) * 8 + h  # (cell, course, step): one key for each
         nodes[n, 8] = n_key
+        if dense_on and n_key == 0 and (dense[skey >> 3] >> (skey & 7)) & 1:
+            continue  # closed by a state with no open episodes: dominated (as the walk below would find)
         row = _slot(closed, skey)
         packed = closed[row, 1]
         first_m = packed & _NODE_MASK if packed >= 0 else -1
@@ -748,6 +762,8 @@ def _expand(  # type: ignore[no-untyped-def]
         if first_m < 0:
             n_closed += 1
         closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
+        if dense_on and n_key == 0:
+            dense[skey >> 3] |= np.uint8(1 << (skey & 7))
         expansions += 1
         for o in range(5):
             if h == _FREE:
@@ -826,6 +842,11 @@ def _expand(  # type: ignore[no-untyped-def]
                         found, found_node, found_k, found_pen, found_more = FOUND_RESUME, c, best, npen, more
                         break
                     blocked_to = max(blocked_to, best + stop)
+            if dense_on:  # (rules off: the move's state has no episodes) closed already: its pop would drop it
+                tn = t + 1 if t + 1 < t_static else t_static
+                dkey = ((tn * height + ny) * width + nx) * 8 + nh
+                if (dense[dkey >> 3] >> (dkey & 7)) & 1:
+                    continue
             count += 1
             g = t + 1 + npen
             if endless:
@@ -868,6 +889,23 @@ def _ask_ahead(
     tb = bt if bt < t_static else t_static
     prefetch(closed_base + _first_row(closed, ((tb * height + by) * width + bx) * 8 + nodes[b, 2]) * 16)
     prefetch(head_base + zone_of(sizes, bx, by, bt + 1 if bt + 1 < horizon else horizon) * head_item)
+
+
+@njit(cache=True)
+def _dense_of(closed, nodes, chain, size):  # type: ignore[no-untyped-def]
+    """The bits of :data:`_DENSE_ROW_BYTES` (``size`` bytes): one for each key of ``closed`` that a state
+    with no open episodes closed (the chain walked)."""
+    dense = np.zeros(size, np.uint8)
+    for i in range(closed.shape[0]):
+        if closed[i, 1] < 0:
+            continue
+        key, m = closed[i, 0], closed[i, 1] & _NODE_MASK
+        while m >= 0:
+            if nodes[m, 8] == 0:
+                dense[key >> 3] |= np.uint8(1 << (key & 7))
+                break
+            m = chain[m]
+    return dense
 
 
 @njit(cache=True)
