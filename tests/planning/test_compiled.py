@@ -290,7 +290,7 @@ def _both(planner_of, vessel, prefix, **kw):
 def test_a_search_that_asks_for_its_memory_ahead_is_the_same_compiled(mode):
     """A search whose closed set outgrows :data:`search_kernel._PREFETCH_FROM` rows asks for the rows
     of the nodes it will pop next ahead of time (:mod:`comcore.planning.prefetch`), and one with the
-    rules left out then keeps the closed keys as bits too (:data:`search_kernel._DENSE_ROW_BYTES`: here
+    rules left out then keeps the closed keys as bits too (:data:`search_kernel._DENSE_SHARE`: here
     from 4 096 rows) and makes no move into a closed state: the same expansions as the Python loop.
     ``b`` snakes over the top of the area for 300 steps and moors on
     ``a``'s goal: under ``stay`` that goal is never free, so ``a``'s search floods the space-time

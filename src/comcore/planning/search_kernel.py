@@ -371,7 +371,7 @@ _PREFETCH_FROM = 1 << 15
 #: steps: 39 MB, kept from 2**19 rows, some 250 000 states, whose nodes take 40 MB). A move into such a
 #: state is not made at all — its pop would drop it — and a pop of one is dropped without probing the
 #: closed set (:func:`_expand`).
-_DENSE_ROW_BYTES = 16 * 8
+_DENSE_SHARE = 8  # (the bits' bytes at most this many times the closed set's)
 # A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
 # with that key: a state with no open episodes is dominated by that one if hers are none too,
 # without reading her row (a crowd's searches: a node read from memory far away at most pops).
@@ -637,7 +637,7 @@ def _search(  # type: ignore[no-untyped-def]
         n_resume += 1
     memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
-    dense = np.zeros(1, np.uint8)  # (one byte: not kept yet; see _DENSE_ROW_BYTES)
+    dense = np.zeros(1, np.uint8)  # (one byte: not kept yet; see _DENSE_SHARE)
     dense_size = max(2, ((t_static + 1) * water.shape[1] * width * 8 + 7) >> 3)
     state = np.zeros(_STATE_SIZE, np.int64)
     state[_COUNT], state[_TOP] = 1, n_start
@@ -668,7 +668,7 @@ def _search(  # type: ignore[no-untyped-def]
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
             closed = _rehashed(closed)
-            if not rules and dense.shape[0] == 1 and closed.shape[0] * _DENSE_ROW_BYTES >= dense_size:
+            if not rules and dense.shape[0] == 1 and closed.shape[0] * closed.strides[0] * _DENSE_SHARE >= dense_size:
                 dense = _dense_of(closed, nodes, chain, dense_size)
         if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
             store = grown(store)
@@ -699,7 +699,7 @@ def _expand(  # type: ignore[no-untyped-def]
     buckets, hints, runs = borrowed(buckets), borrowed(hints), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
     memo, store, dense = borrowed(memo), borrowed(store), borrowed(dense)
-    dense_on = dense.shape[0] > 1  # (rules off, a large search: _DENSE_ROW_BYTES)
+    dense_on = dense.shape[0] > 1  # (rules off, a large search: _DENSE_SHARE)
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
     size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
@@ -738,11 +738,10 @@ def _expand(  # type: ignore[no-untyped-def]
             nodes[n, 6], nodes[n, 7] = top, m
             top += m
         e0, n_eps = nodes[n, 6], nodes[n, 7]
-        tf = t if t < t_static else t_static
         n_key = n_eps if t < t_static else 0
-        skey = ((tf * height + y) * width + x) * 8 + h  # (cell, course, step): one key for each
+        skey = _state_key(x, y, h, t, t_static, width, height)
         nodes[n, 8] = n_key
-        if dense_on and n_key == 0 and (dense[skey >> 3] >> (skey & 7)) & 1:
+        if dense_on and n_key == 0 and _bit(dense, skey):
             continue  # closed by a state with no open episodes: dominated (as the walk below would find)
         row = _slot(closed, skey)
         packed = closed[row, 1]
@@ -763,7 +762,7 @@ def _expand(  # type: ignore[no-untyped-def]
             n_closed += 1
         closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
         if dense_on and n_key == 0:
-            dense[skey >> 3] |= np.uint8(1 << (skey & 7))
+            _set_bit(dense, skey)
         expansions += 1
         for o in range(5):
             if h == _FREE:
@@ -842,11 +841,9 @@ def _expand(  # type: ignore[no-untyped-def]
                         found, found_node, found_k, found_pen, found_more = FOUND_RESUME, c, best, npen, more
                         break
                     blocked_to = max(blocked_to, best + stop)
-            if dense_on:  # (rules off: the move's state has no episodes) closed already: its pop would drop it
-                tn = t + 1 if t + 1 < t_static else t_static
-                dkey = ((tn * height + ny) * width + nx) * 8 + nh
-                if (dense[dkey >> 3] >> (dkey & 7)) & 1:
-                    continue
+            # (rules off: the move's state has no episodes) closed already: its pop would drop it
+            if dense_on and _bit(dense, _state_key(nx, ny, nh, t + 1, t_static, width, height)):
+                continue
             count += 1
             g = t + 1 + npen
             if endless:
@@ -872,7 +869,7 @@ def _ask_ahead(
     second, whose row was asked for two pops ago, the row of the closed set where her probe starts
     and the head of her cell's zone list at her next step (what judging her moves reads first). A
     crowd's search reads those from memory, not cache, at every pop; asked for ahead they arrive
-    while the pops before them work (12 last resorts of transit 500 on 128 × 128: 0.68 × the time;
+    while the pops before them work (12 last resorts of transit 500 on 128 × 128: 0.84 × the time;
     docs/bench.md). Nothing is read but the rows of ``n`` and of the two after it, in cache by then."""
     a = nodes[n, _NEXT]
     if a >= 0:
@@ -886,14 +883,34 @@ def _ask_ahead(
     if c >= 0:
         prefetch(node_base + c * node_row)
     bx, by, bt = nodes[b, 0], nodes[b, 1], nodes[b, 3]
-    tb = bt if bt < t_static else t_static
-    prefetch(closed_base + _first_row(closed, ((tb * height + by) * width + bx) * 8 + nodes[b, 2]) * 16)
+    row = _first_row(closed, _state_key(bx, by, nodes[b, 2], bt, t_static, width, height))
+    prefetch(closed_base + row * closed.strides[0])
     prefetch(head_base + zone_of(sizes, bx, by, bt + 1 if bt + 1 < horizon else horizon) * head_item)
+
+
+@njit(cache=True, inline="always")
+def _state_key(x, y, h, t, t_static, width, height):  # type: ignore[no-untyped-def]
+    """A state's key in the closed set (and its bit in the dense bits): ``(cell, course, step)`` — the
+    steps from ``t_static`` on as one, the fleet standing still — as ``cell-step × 8 + course``
+    (:func:`_cell_steps` reads the cell-step back)."""
+    tf = t if t < t_static else t_static
+    return ((tf * height + y) * width + x) * 8 + h
+
+
+@njit(cache=True, inline="always")
+def _bit(bits, k):  # type: ignore[no-untyped-def]
+    """Bit ``k`` of a byte array."""
+    return ((bits[k >> 3] >> (k & 7)) & 1) == 1
+
+
+@njit(cache=True, inline="always")
+def _set_bit(bits, k):  # type: ignore[no-untyped-def]
+    bits[k >> 3] |= np.uint8(1 << (k & 7))
 
 
 @njit(cache=True)
 def _dense_of(closed, nodes, chain, size):  # type: ignore[no-untyped-def]
-    """The bits of :data:`_DENSE_ROW_BYTES` (``size`` bytes): one for each key of ``closed`` that a state
+    """The bits of :data:`_DENSE_SHARE` (``size`` bytes): one for each key of ``closed`` that a state
     with no open episodes closed (the chain walked)."""
     dense = np.zeros(size, np.uint8)
     for i in range(closed.shape[0]):
@@ -902,7 +919,7 @@ def _dense_of(closed, nodes, chain, size):  # type: ignore[no-untyped-def]
         key, m = closed[i, 0], closed[i, 1] & _NODE_MASK
         while m >= 0:
             if nodes[m, 8] == 0:
-                dense[key >> 3] |= np.uint8(1 << (key & 7))
+                _set_bit(dense, key)
                 break
             m = chain[m]
     return dense
