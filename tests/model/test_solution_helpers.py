@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from comcore.model.geometry import Heading
 from comcore.model.solution import first_action, holds
-from comcore.planning.repair import _without_holds
+from comcore.planning.repair import _same_track, _without_holds
 
 from ..planning.strategies import walk, walks
 
@@ -42,3 +42,18 @@ def test_the_first_action_of_a_changed_plan(old, at, moves):
     k = min(at, len(old) - 1)
     new = old[:k] + walk(old[k], moves)
     assert first_action(old, new) == _first_action(old, new)
+
+
+@settings(max_examples=600, deadline=None)
+@given(walks(10), st.integers(0, 10), _moves, st.lists(st.integers(0, 12), max_size=3))
+def test_the_same_track_held_at_other_steps(old, at, moves, held):
+    """``new`` keeps ``old`` up to a step and goes its own way, or is ``old`` held at other steps."""
+    k = min(at, len(old) - 1)
+    new = old[:k] + walk(old[k], moves)
+    if len(held) > 1:  # (old itself, a cell held longer here and there)
+        new = list(_without_holds(old))
+        for t in held:
+            t = min(t, len(new) - 1)
+            new.insert(t, new[t])
+        new = tuple(new)
+    assert _same_track(old, new) == (_without_holds(old) == _without_holds(new))

@@ -132,3 +132,81 @@ def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
         assert plain == []
     if plain == [] and not (reported and any(reported.values()) and not holds_allowed):
         assert quick  # (the quick pass is not a pass that always defers)
+
+
+# -- motion_kept: a splice judged around itself, against the whole plan read -------------------
+from comcore.model.geometry import DELTAS  # noqa: E402
+from comcore.model.solution import Splice  # noqa: E402
+
+_TURNS = st.sampled_from([0, 0, 0, 1, 3, 1, 3, "hold", "jump", 2])  # mostly keeping the rule
+
+
+def _steered(start, heading, turns):
+    """A plan from ``start`` turning by ``turns`` (quarters to starboard; faults now and then)."""
+    out, h = [start], 0 if heading is None else int(heading)
+    for turn in turns:
+        x, y = out[-1]
+        if turn == "hold":
+            out.append((x, y))
+            continue
+        if turn == "jump":
+            out.append((x + 2, y))
+            continue
+        h = (h + turn) % 4
+        out.append((x + DELTAS[h][0], y + DELTAS[h][1]))
+    return tuple(out)
+
+
+def _connected(a, b):
+    """The cells from ``a`` to ``b`` (``b`` included, ``a`` not): along x first, then along y."""
+    out, (x, y) = [], a
+    while x != b[0]:
+        x += 1 if b[0] > x else -1
+        out.append((x, y))
+    while y != b[1]:
+        y += 1 if b[1] > y else -1
+        out.append((x, y))
+    return tuple(out)
+
+
+@pytest.mark.parametrize("compiled_pass", [False, True], ids=["python", "compiled"])
+@settings(max_examples=1500, deadline=None)
+@given(
+    st.sampled_from([None, *Heading]),
+    st.lists(_TURNS, max_size=14),
+    st.integers(0, 14),
+    st.integers(0, 4),
+    st.sampled_from(["before", "first"]),
+    st.sampled_from([None, *Heading]),
+    st.lists(_TURNS, max_size=5),
+    st.sampled_from([None, "removed", 0, 1, 2, 3]),
+)
+def test_a_splice_keeps_the_motion_rule_exactly_when_the_whole_plan_does(
+    compiled_pass, heading, turns, start, removed, begin, inserted_heading, inserted_turns, end
+):
+    """The inserted cells begin with a move from the cell before the splice or at its first cell,
+    and may end on the last cell taken out or beside the first cell kept after: the joins are
+    moves, and the moves next to them may reverse them."""
+    path = _steered((0, 0), heading, turns)
+    start = min(start, len(path) - 1)
+    removed = path[start : start + removed]
+    anchor = path[start - 1] if begin == "before" and start > 0 else path[start]
+    cells = _steered(anchor, inserted_heading, inserted_turns)[1:]
+    if begin == "first" or not cells:
+        cells = (path[start], *cells)
+    after = start + len(removed)
+    if end == "removed" and removed:
+        cells += _connected(cells[-1], removed[-1])
+    elif end is not None and end != "removed" and after < len(path):
+        x, y = path[after]
+        cells += _connected(cells[-1], (x + DELTAS[end][0], y + DELTAS[end][1]))
+    splice = Splice("a", start, removed, cells)
+    vessel = Vessel("a", (0, 0), (9, 9), heading)
+    whole = not validate.motion_violations(vessel, splice.apply(path))
+    saved = validate.AROUND_FROM
+    try:
+        validate.AROUND_FROM = 0  # (around every splice that can be)
+        with compiled.within(compiled_pass):
+            assert validate.motion_kept(vessel, path, splice) == whole
+    finally:
+        validate.AROUND_FROM = saved

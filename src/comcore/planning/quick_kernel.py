@@ -17,7 +17,7 @@ from numba import njit
 
 from comcore.planning.search_kernel import heading_of
 
-__all__ = ["plan_clean"]
+__all__ = ["plan_clean", "moves_clean"]
 
 
 @njit(cache=True)
@@ -74,4 +74,22 @@ def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[n
         for j in range(1, k):
             if ordered[j] == ordered[j - 1]:
                 return False
+    return True
+
+
+@njit(cache=True)
+def moves_clean(xs, ys, heading):  # type: ignore[no-untyped-def]
+    """Whether the one plan ``xs, ys`` keeps the motion rule with no hold allowed: every step a move
+    to a 4-neighbour, none the reverse of the one before it nor of the initial heading ``heading``
+    (``-1`` for none). :func:`~comcore.planning.validate.motion_kept` reads a plan's splice
+    alone when this holds."""
+    last = heading
+    for i in range(1, xs.shape[0]):
+        dx, dy = xs[i] - xs[i - 1], ys[i] - ys[i - 1]
+        if abs(dx) + abs(dy) != 1:
+            return False
+        h = heading_of(dx, dy)
+        if last >= 0 and (h - last) % 4 == 2:
+            return False
+        last = h
     return True

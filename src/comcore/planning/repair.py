@@ -30,7 +30,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from contextlib import nullcontext
 from dataclasses import dataclass
-from itertools import compress
+from itertools import compress, count
 from operator import ne
 from typing import Any
 
@@ -445,7 +445,7 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work |
 def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breaches: int) -> str:
     if breaches:
         return "rule-2b-departure"
-    if _without_holds(new) == _without_holds(old):
+    if _same_track(old, new):
         return "slow-down"
     if situation.type == "head-on":
         return "starboard-detour"
@@ -454,6 +454,16 @@ def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breach
     if situation.type in ("obstruction", "overtaking"):
         return "keep-clear"
     return "replan"
+
+
+def _same_track(old: Path, new: Path) -> bool:
+    """``_without_holds(old) == _without_holds(new)``: the same cells in the same order, only held
+    at other steps. Decided at the first step where they differ if neither holds there (they
+    agree up to it, so their tracks part there); else read whole."""
+    k = next(compress(count(), map(ne, old, new)), None)  # (found in C)
+    if k is not None and (k == 0 or (old[k] != old[k - 1] and new[k] != new[k - 1])):
+        return False
+    return _without_holds(new) == _without_holds(old)
 
 
 def _without_holds(path: Path) -> Path:

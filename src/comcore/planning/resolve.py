@@ -20,7 +20,7 @@ from comcore.model.vessel import Vessel
 from comcore.planning.colregs import HEAD_ON, Situation, classify
 from comcore.planning.conflicts import position
 from comcore.planning.detours import give_way_insertion, head_on_insertion
-from comcore.planning.validate import motion_violations
+from comcore.planning.validate import motion_kept, motion_violations
 
 __all__ = ["Resolution", "collision_window", "resolve"]
 
@@ -81,8 +81,8 @@ def resolve(
                 return _unresolved(conflict, situation, f"no sea room: {vid}'s detour cell {list(cell)} is {where}")
     splices = tuple(Splice(vid, t - 1, paths[vid][t - 1 : t + 2], cells) for vid, cells in insertions.items())
     for s in splices:
-        bad = motion_violations(vessels[s.vessel], s.apply(paths[s.vessel]))
-        if bad:
+        if not motion_kept(vessels[s.vessel], paths[s.vessel], s):
+            bad = motion_violations(vessels[s.vessel], s.apply(paths[s.vessel]))
             return _unresolved(conflict, situation, f"the splice breaks the motion rule: {bad[0].message}")
     return Resolution(_encounter(conflict, situation, splices), splices)
 
@@ -162,7 +162,7 @@ def resolve_swap(
         if not all(grid.is_water(c) for c in cells):
             return None
         s = Splice(vid, t - 1, paths[vid][t - 1 : t + 2], cells)
-        if motion_violations(vessels[vid], s.apply(paths[vid])):
+        if not motion_kept(vessels[vid], paths[vid], s):
             return None
         splices.append(s)
     e = Encounter(

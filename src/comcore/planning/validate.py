@@ -25,11 +25,13 @@ from dataclasses import dataclass
 from comcore.model.conflict import ConflictKind, Path
 from comcore.model.geometry import HEADING_OF_DELTA, Heading
 from comcore.model.scenario import AtGoal, Scenario
+from comcore.model.solution import Splice
 from comcore.model.vessel import Vessel
 from comcore.planning import compiled
 from comcore.planning.conflicts import has_conflict, iter_conflicts
+from comcore.planning.path_arrays import xy_arrays
 
-__all__ = ["Violation", "validate_plan", "motion_violations"]
+__all__ = ["Violation", "validate_plan", "motion_violations", "motion_kept"]
 
 
 @dataclass(frozen=True)
@@ -195,3 +197,43 @@ def motion_violations(
             out.append(Violation("reversal", (vid,), t, f"{vid}: reverses from heading {was} to {now} at step {t}"))
         last = heading
     return out
+
+
+#: A spliced plan of this many cells or more is judged around its splice (:func:`motion_kept`) when
+#: the plan it was spliced from keeps the motion rule; a shorter one is read whole.
+AROUND_FROM = 48
+
+
+def motion_kept(vessel: Vessel, path: Path, splice: Splice) -> bool:
+    """``not motion_violations(vessel, splice.apply(path))``: whether the spliced plan keeps the
+    motion rule (no hold allowed), read around the splice where it can.
+
+    The rule is local once there are no holds (any hold breaks it here): a step breaks it by
+    itself (a hold, a jump) or with the move before it (a reversal). So if ``path`` keeps it —
+    asked of its cell arrays in one compiled call, where the loops run compiled (the arrays
+    noted by the search that made it, mostly) — the spliced plan can break it only from the move
+    into the splice to the move after the one out of it, and those few steps are read; otherwise
+    the whole plan is. The paper's manoeuvre asks this of every splice it tries: 1000 vessels on
+    256 × 256, 363 plans of ~170 cells, took 21 ms read whole.
+    """
+    heading = None if vessel.heading is None else int(vessel.heading)
+    new = splice.apply(path)
+    if len(new) < AROUND_FROM or not compiled.on():
+        return not _breaks_motion(heading, new)
+    xs, ys = xy_arrays(path)
+    if not compiled.loops().quick_kernel.moves_clean(xs, ys, -1 if heading is None else heading):
+        return not _breaks_motion(heading, new)
+    a = max(0, splice.start - 2)  # (from the move before the one into the splice: its course)
+    return not _breaks_motion(heading if a == 0 else None, new[a : splice.start + len(splice.inserted) + 2])
+
+
+def _breaks_motion(heading: int | None, path: Path) -> bool:
+    """Whether :func:`motion_violations` would list anything for ``path`` with no hold allowed,
+    from the course ``heading`` (``None``: free); the first breach found ends the reading."""
+    last = heading
+    for a, b in zip(path, path[1:], strict=False):  # (a hold's (0, 0) is no move: it breaks the rule as a jump does)
+        h = HEADING_OF_DELTA.get((b[0] - a[0], b[1] - a[1]))
+        if h is None or (last is not None and (h - last) % 4 == 2):
+            return True
+        last = h
+    return False

@@ -207,10 +207,14 @@ class ProblemWatch:
         arrays = [tr.arrays() for tr in trials]
         xs, ys, cs = (np.concatenate([a[i] for a in arrays]) for i in range(3))
         offsets = np.array([0, *accumulate(tr.end + 1 for tr in trials)], np.int64)
+        movers_certified = [v in certified for v in movers]
+        # The certified ranks are read only for a certified mover: the paper's manoeuvre, the one
+        # caller, is tried on uncertified vessels alone, and a crowd certifies hundreds.
+        ranks = sorted(fleet.rank[v] for v in certified if v in fleet.rank) if any(movers_certified) else []
         found, a, b, row = k.look_kernel.trial_first_problem(
             fleet.kernel_args(), fleet.kernel_sizes(), index.stay, np.array([fleet.rank[v] for v in movers], np.int64),
-            xs, ys, cs, offsets, np.array(lasts, np.int64), np.array([v in certified for v in movers], np.bool_),
-            np.array(sorted(fleet.rank[v] for v in certified if v in fleet.rank), np.int64),
+            xs, ys, cs, offsets, np.array(lasts, np.int64), np.array(movers_certified, np.bool_),
+            np.array(ranks, np.int64),
         )  # fmt: skip
         if not found:
             return None
