@@ -32,3 +32,14 @@ def test_a_move_that_is_not_to_a_neighbour_raises_when_read():
     assert track.course(1) is Heading.E
     with pytest.raises(ValueError, match="not a 4-neighbour"):
         track.course(2)
+
+
+@settings(max_examples=300, deadline=None)
+@given(walks(10), st.integers(0, 11), walks(6))
+def test_two_plans_agree_up_to_their_first_difference(path, at, other):
+    """A plan and another that keeps it up to a step, then goes its own way (or ends there)."""
+    new = path[: min(at, len(path))] + other
+    n = min(len(path), len(new))
+    want = next((t for t in range(n) if path[t] != new[t]), n)
+    assert Track(path, None, AtGoal.STAY).agrees_until(Track(new, None, AtGoal.STAY)) == want
+    assert Track(new, None, AtGoal.LEAVE).agrees_until(Track(path, None, AtGoal.LEAVE)) == want

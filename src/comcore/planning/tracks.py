@@ -20,6 +20,9 @@ plan the same way.
 
 from __future__ import annotations
 
+from itertools import compress, count
+from operator import ne
+
 from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
@@ -101,11 +104,7 @@ class Track:
         """A step up to which the two plans put the vessel in the same cells: the first where they
         differ, or where the shorter one ends (at or before the first difference)."""
         a, b = self.path, other.path
-        n = min(len(a), len(b))
-        for t in range(n):
-            if a[t] != b[t]:
-                return t
-        return n
+        return next(compress(count(), map(ne, a, b)), min(len(a), len(b)))  # (found in C)
 
 
 def courses_of(path: Path, heading: Heading | None) -> list[Heading | None]:
