@@ -277,12 +277,15 @@ def test_the_watch_starts_the_same_compiled_on_real_traffic(side, n):
 
 
 def _both(planner_of, vessel, prefix, **kw):
+    """The search in Python and compiled: its answer, its expansions and what it read of the fleet
+    (the cell-steps of the states it expanded, which :mod:`~comcore.planning.last_resorts` keeps)."""
     out = []
     for on in (False, True):
         with compiled(on):
             p = planner_of()
-            found = p.plan(vessel, prefix, **kw)
-            out.append((found, p.expansions))
+            reads: list = []
+            found = p.plan(vessel, prefix, reads=reads, **kw)
+            out.append((found, p.expansions, [r.tolist() for r in reads]))
     return out
 
 
@@ -291,7 +294,9 @@ def test_a_search_that_asks_for_its_memory_ahead_is_the_same_compiled(mode):
     """A search whose closed set outgrows :data:`search_kernel._PREFETCH_FROM` rows asks for the rows
     of the nodes it will pop next ahead of time (:mod:`comcore.planning.prefetch`), and one with the
     rules left out then keeps the closed keys as bits too (:data:`search_kernel._DENSE_SHARE`: here
-    from 4 096 rows) and makes no move into a closed state: the same expansions as the Python loop.
+    from 4 096 rows), closes its states before ``t_static`` in the bits alone and makes no move into
+    a state closed or moved into already: the same expansions, and the same cell-steps read, as the
+    Python loop.
     ``b`` snakes over the top of the area for 300 steps and moors on
     ``a``'s goal: under ``stay`` that goal is never free, so ``a``'s search floods the space-time
     volume (every ``f`` infinite) until its budget is spent."""

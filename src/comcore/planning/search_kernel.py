@@ -351,8 +351,8 @@ def _rehashed(table):  # type: ignore[no-untyped-def]
 # The search's counters between runs of its loop (`_expand`), kept in one array.
 _SIZE, _COUNT, _TOP, _EXPANSIONS, _CHECKS, _BLOCKED_TO, _CLOSED = 0, 1, 2, 3, 4, 5, 6
 _CURSOR, _LAST_BUCKET, _FREE_RUN, _RUNS = 7, 8, 9, 10
-_STORE_TOP, _MEMO = 11, 12
-_STATE_SIZE = 13
+_STORE_TOP, _MEMO, _BIT_CLOSED = 11, 12, 13
+_STATE_SIZE = 14
 _NEED_ROOM = -1
 _COUNT_BITS = 24  # a memo's value: the offset of its vessels in the store, then how many (< 2**24)
 _COUNT_MASK = (1 << _COUNT_BITS) - 1
@@ -371,6 +371,18 @@ _PREFETCH_FROM = 1 << 15
 #: steps: 39 MB, kept from 2**19 rows, some 250 000 states, whose nodes take 40 MB). A move into such a
 #: state is not made at all — its pop would drop it — and a pop of one is dropped without probing the
 #: closed set (:func:`_expand`).
+#:
+#: From then on, too, a state before ``t_static`` is closed in the bits alone, not entered in the
+#: table, and a second set of bits (``pushed``, as many) marks each key moved into: with the rules
+#: left out every node of a key before ``t_static`` has the same ``g`` (its step: no penalties) and
+#: the same ``h``, so the same place in the open list, first in first out — the first move into it
+#: is the one popped and closed, and a later one would only be dropped at its pop, so it is not
+#: made. Those later moves were more than half of a crowd's (12 last resorts of transit 500 on
+#: 128 × 128: 987 000 of 1.78 million in the largest), and the table's probes and growth were a
+#: quarter of its time; without them, the same pops close the same states in the same order
+#: (replayed: 0.76 × for the moves, then 0.44 × for the table; docs/bench.md). The table keeps what
+#: was closed before the bits and from ``t_static`` on (whose keys are one for many steps and many
+#: ``g``), and what a search read is the cell-steps of both (:func:`_cell_steps`).
 _DENSE_SHARE = 8  # (the bits' bytes at most this many times the closed set's)
 # A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
 # with that key: a state with no open episodes is dominated by that one if hers are none too,
@@ -511,11 +523,11 @@ def _laid_out_search(  # type: ignore[no-untyped-def]
 ):  # fmt: skip
     """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty)."""
     eps = _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0)
-    found, cells, k, npen, more, expansions, closed, scratch = _search(
+    found, cells, k, npen, more, expansions, closed, bit_closed, scratch = _search(
         fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
         rules, fx, fy, after, limit, tail_checks, penalty, weight2, scratch,
     )  # fmt: skip
-    read = _cell_steps(closed) if reading else np.empty(0, np.int64)
+    read = _cell_steps(closed, bit_closed) if reading else np.empty(0, np.int64)
     if not found:
         return 0, np.empty(0, np.int64), np.empty(0, np.int64), 0, expansions, read, scratch
     m = cells.shape[0]
@@ -550,10 +562,11 @@ def _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0):  # type:
 
 
 @njit(cache=True)
-def _cell_steps(closed):  # type: ignore[no-untyped-def]
-    """The cell-steps of the keys of a closed set ((cell-step) × 8 + course), sorted, once each."""
+def _cell_steps(closed, bit_closed):  # type: ignore[no-untyped-def]
+    """The cell-steps of the keys of a closed set ((cell-step) × 8 + course) and ``bit_closed``, those
+    of the states closed in its bits alone (:data:`_DENSE_SHARE`), sorted, once each."""
     used = closed[:, 1] >= 0
-    return sorted_unique(closed[used, 0] >> 3)
+    return sorted_unique(np.concatenate((closed[used, 0] >> 3, bit_closed)))
 
 
 @njit(cache=True)
@@ -563,7 +576,7 @@ def _search(  # type: ignore[no-untyped-def]
 ):  # fmt: skip
     """The search of ``SpaceTimePlanner.plan`` from ``start = (x, y, course, t0)`` (course 4: free).
 
-    Returns ``(found, cells, k, penalty, more, expansions, closed, scratch)``: ``found`` 0 (no plan within
+    Returns ``(found, cells, k, penalty, more, expansions, closed, bit_closed, scratch)``: ``found`` 0 (no plan within
     ``limit``), 1 (the goal: ``cells`` are the moves after the start) or 2 (the old plan
     ``fx, fy`` resumed after ``cells`` from its step ``k + 1``, ``more`` breaches along it).
     ``last_visit`` is the goal's last visit by another vessel (``goal_ok``: after it; infinite:
@@ -638,6 +651,8 @@ def _search(  # type: ignore[no-untyped-def]
     memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
     dense = np.zeros(1, np.uint8)  # (one byte: not kept yet; see _DENSE_SHARE)
+    pushed = np.zeros(1, np.uint8)
+    bit_closed = np.empty(1024, np.int64)  # the cell-steps of the states closed in the bits alone
     dense_size = max(2, ((t_static + 1) * water.shape[1] * width * 8 + 7) >> 3)
     state = np.zeros(_STATE_SIZE, np.int64)
     state[_COUNT], state[_TOP] = 1, n_start
@@ -650,7 +665,7 @@ def _search(  # type: ignore[no-untyped-def]
         found, c, best, npen, more = _expand(
             fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
             fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at,
-            resume_next, memo, store, dense, state,
+            resume_next, memo, store, dense, pushed, bit_closed, state,
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
@@ -670,20 +685,24 @@ def _search(  # type: ignore[no-untyped-def]
             closed = _rehashed(closed)
             if not rules and dense.shape[0] == 1 and closed.shape[0] * closed.strides[0] * _DENSE_SHARE >= dense_size:
                 dense = _dense_of(closed, nodes, chain, dense_size)
+                pushed = dense.copy()
         if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
             store = grown(store)
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
             memo = _rehashed(memo)
+        if state[_BIT_CLOSED] + 1 > bit_closed.shape[0]:
+            bit_closed = grown(bit_closed)
+    read = bit_closed[: state[_BIT_CLOSED]]
     if found == 0:
-        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed, (nodes, chain)
-    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed, (nodes, chain)
+        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed, read, (nodes, chain)
+    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed, read, (nodes, chain)
 
 
 @njit(cache=True)
 def _expand(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules, fx, fy,
     limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at, resume_next, memo,
-    store, dense, state,
+    store, dense, pushed, bit_closed, state,
 ):  # fmt: skip
     """The loop of :func:`search`, from its counters in ``state`` (saved back at every exit): returns
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
@@ -698,13 +717,14 @@ def _expand(  # type: ignore[no-untyped-def]
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
     buckets, hints, runs = borrowed(buckets), borrowed(hints), borrowed(runs)
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
-    memo, store, dense = borrowed(memo), borrowed(store), borrowed(dense)
+    memo, store, dense, pushed = borrowed(memo), borrowed(store), borrowed(dense), borrowed(pushed)
+    bit_closed = borrowed(bit_closed)
     dense_on = dense.shape[0] > 1  # (rules off, a large search: _DENSE_SHARE)
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
     size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
     expansions, checks, blocked_to, n_closed = state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED]
-    store_top, n_memo = state[_STORE_TOP], state[_MEMO]
+    store_top, n_memo, n_bit_closed = state[_STORE_TOP], state[_MEMO], state[_BIT_CLOSED]
     found, found_node, found_k, found_pen, found_more = 0, -1, -1, 0, 0
     ahead = closed.shape[0] >= _PREFETCH_FROM  # (a small search's tables are in the cache already)
     node_base, node_row, closed_base = nodes.ctypes.data, nodes.strides[0], closed.ctypes.data
@@ -718,6 +738,7 @@ def _expand(  # type: ignore[no-untyped-def]
             or 2 * (n_closed + 1) > closed.shape[0]
             or store_top + 6 * fleet_size > store.shape[0]
             or 2 * (n_memo + 6) > memo.shape[0]
+            or n_bit_closed + 1 > bit_closed.shape[0]
         ):
             found = _NEED_ROOM
             break
@@ -743,26 +764,31 @@ def _expand(  # type: ignore[no-untyped-def]
         nodes[n, 8] = n_key
         if dense_on and n_key == 0 and _bit(dense, skey):
             continue  # closed by a state with no open episodes: dominated (as the walk below would find)
-        row = _slot(closed, skey)
-        packed = closed[row, 1]
-        first_m = packed & _NODE_MASK if packed >= 0 else -1
-        # The states closed with this key: one that binds no more makes this one redundant. With no
-        # open episodes both, the last one does, unread (_dominates: equal counts and no episode).
-        dup = packed >= 0 and n_key == 0 and (packed >> _NODE_BITS) == 0
-        m = -1 if dup else first_m
-        while m >= 0:
-            if _dominates(pool, nodes, m, e0, n_key):
-                dup = True
-                break
-            m = chain[m]
-        if dup:
-            continue
-        chain[n] = first_m
-        if first_m < 0:
-            n_closed += 1
-        closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
-        if dense_on and n_key == 0:
-            _set_bit(dense, skey)
+        if dense_on and n_key == 0 and t < t_static:
+            _set_bit(dense, skey)  # closed in the bits alone (its cell-step noted: what was read)
+            bit_closed[n_bit_closed] = skey >> 3
+            n_bit_closed += 1
+        else:
+            row = _slot(closed, skey)
+            packed = closed[row, 1]
+            first_m = packed & _NODE_MASK if packed >= 0 else -1
+            # The states closed with this key: one that binds no more makes this one redundant. With no
+            # open episodes both, the last one does, unread (_dominates: equal counts and no episode).
+            dup = packed >= 0 and n_key == 0 and (packed >> _NODE_BITS) == 0
+            m = -1 if dup else first_m
+            while m >= 0:
+                if _dominates(pool, nodes, m, e0, n_key):
+                    dup = True
+                    break
+                m = chain[m]
+            if dup:
+                continue
+            chain[n] = first_m
+            if first_m < 0:
+                n_closed += 1
+            closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
+            if dense_on and n_key == 0:
+                _set_bit(dense, skey)
         expansions += 1
         for o in range(5):
             if h == _FREE:
@@ -841,9 +867,16 @@ def _expand(  # type: ignore[no-untyped-def]
                         found, found_node, found_k, found_pen, found_more = FOUND_RESUME, c, best, npen, more
                         break
                     blocked_to = max(blocked_to, best + stop)
-            # (rules off: the move's state has no episodes) closed already: its pop would drop it
-            if dense_on and _bit(dense, _state_key(nx, ny, nh, t + 1, t_static, width, height)):
-                continue
+            # (rules off: the move's state has no episodes) closed already, or (before t_static) moved
+            # into already: its pop would drop it (_DENSE_SHARE)
+            if dense_on:
+                moved_key = _state_key(nx, ny, nh, t + 1, t_static, width, height)
+                if _bit(dense, moved_key):
+                    continue
+                if t + 1 < t_static:
+                    if _bit(pushed, moved_key):
+                        continue
+                    _set_bit(pushed, moved_key)
             count += 1
             g = t + 1 + npen
             if endless:
@@ -856,7 +889,7 @@ def _expand(  # type: ignore[no-untyped-def]
             break
     state[_SIZE], state[_COUNT], state[_TOP] = size, count, top
     state[_EXPANSIONS], state[_CHECKS], state[_BLOCKED_TO], state[_CLOSED] = expansions, checks, blocked_to, n_closed
-    state[_STORE_TOP], state[_MEMO] = store_top, n_memo
+    state[_STORE_TOP], state[_MEMO], state[_BIT_CLOSED] = store_top, n_memo, n_bit_closed
     return found, found_node, found_k, found_pen, found_more
 
 

@@ -146,9 +146,9 @@ class SpaceTimePlanner:
         the soft search would drown in the open episodes of a crowd (no ``follow`` then).
 
         Returns ``(path, breaches)`` — ``breaches`` is 0 in strict mode — or ``None`` (no plan,
-        or the budget spent). With ``reads`` (a list) a compiled search appends to it what it read
-        of the fleet (:func:`~comcore.planning.search_kernel.search_reading`; the Python loop
-        appends nothing).
+        or the budget spent). With ``reads`` (a list) the search appends to it what it read of the
+        fleet: the cell-steps of the states it expanded (:func:`~comcore.planning.search_kernel.search_reading`,
+        and :meth:`_cell_steps` for this loop: the same array).
         """
         grid, goal = self.grid, vessel.goal
         if self._memo_version != self.index.version:
@@ -241,6 +241,8 @@ class SpaceTimePlanner:
                     nodes.append((nxt, nh, t + 1, npen, n))
                     self.expansions += expansions
                     path = self._path(nodes, len(nodes) - 1, prefix)
+                    if reads is not None:
+                        reads.append(self._cell_steps(closed))
                     return path, (npen // PENALTY if rules else self._breaches(path, t0, nodes[0][1], start_eps))
                 if checks and nh != _FREE and nxt in resume:
                     assert follow is not None
@@ -254,6 +256,8 @@ class SpaceTimePlanner:
                             nodes.append((nxt, nh, t + 1, npen, n))
                             self.expansions += expansions
                             path = self._path(nodes, len(nodes) - 1, prefix) + follow[k + 1 :]
+                            if reads is not None:
+                                reads.append(self._cell_steps(closed))
                             return path, npen // PENALTY + more
                         # Resuming before where the rest was blocked would meet the same block.
                         blocked_to = max(blocked_to, k + stop)
@@ -265,7 +269,18 @@ class SpaceTimePlanner:
                     hh = t_min - t - 1
                 heappush(heap, (g + w * hh, -g, len(nodes) - 1))
         self.expansions += expansions
+        if reads is not None:
+            reads.append(self._cell_steps(closed))
         return None
+
+    def _cell_steps(self, closed: Mapping[tuple[Cell, int, int], object]):  # type: ignore[no-untyped-def]
+        """The cell-steps ``(t × height + y) × width + x`` of the keys of ``closed`` (``t`` capped at
+        ``t_static``), sorted, once each: what the compiled search reads back from its closed set."""
+        import numpy as np
+
+        w, h = self.grid.width, self.grid.height
+        steps = sorted({(t * h + y) * w + x for (x, y), _, t in closed})
+        return np.array(steps, np.int64)
 
     def _compiled(
         self,
