@@ -685,7 +685,7 @@ def _search(  # type: ignore[no-untyped-def]
             closed = _rehashed(closed)
             if not rules and dense.shape[0] == 1 and closed.shape[0] * closed.strides[0] * _DENSE_SHARE >= dense_size:
                 dense = _dense_of(closed, nodes, chain, dense_size)
-                pushed = dense.copy()
+                pushed = np.zeros(dense_size, np.uint8)  # (the closed ones are read from dense first)
         if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
             store = grown(store)
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
