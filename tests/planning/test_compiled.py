@@ -9,6 +9,7 @@ import itertools
 import random
 from contextlib import contextmanager
 
+import numpy as np
 import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
@@ -314,8 +315,16 @@ def test_a_search_that_asks_for_its_memory_ahead_is_the_same_compiled(mode):
     planner = functools.partial(spacetime.SpaceTimePlanner, Grid(side, side), index, headings, AtGoal.STAY, exclude="a")
     with path_arrays.kept():
         python, fast = _both(planner, a, ((2, 5),), **kw)
-    assert fast == python
-    assert python[0] is None and python[1] == 12_000
+        assert fast == python
+        assert python[0] is None and python[1] == 12_000
+        if mode == "safety":  # the bits kept with the node arrays, search after search, tags round
+            scratch = fleet_arrays.arrays_of(index).scratch
+            for _ in range(search_kernel._TAGS + 2):
+                again = _both(planner, a, ((2, 5),), **kw)[1]
+                assert again == fast
+            kept = fleet_arrays.arrays_of(index).scratch
+            assert np.shares_memory(kept[2], scratch[2]) and np.shares_memory(kept[3], scratch[3])
+            assert kept[4][0] == (search_kernel._TAGS + 3) % search_kernel._TAGS  # (the tags began again)
     # (12 000 states closed, of 900 cells × 5 courses × 340 steps, each one key: the closed set, a power
     # of two of at least twice its states' rows, is 32 768 rows, so the search asked ahead from 8 192 on)
     assert 2 * (12_000 + 1) > search_kernel._PREFETCH_FROM // 2

@@ -47,9 +47,10 @@ def _answer(found):
 
 
 def _garbage(rows, seed):
+    """Node arrays holding anything (the bits and their tag are a search's own: fresh ones)."""
     rng = np.random.default_rng(seed)
     nodes = rng.integers(-(2**31), 2**31, size=(rows, 10), dtype=np.int32)  # (as no_scratch's: int32)
-    return nodes, rng.integers(-(2**31), 2**31, size=rows, dtype=np.int32)
+    return nodes, rng.integers(-(2**31), 2**31, size=rows, dtype=np.int32), *search_kernel.no_scratch()[2:]
 
 
 def test_a_search_answers_the_same_in_any_scratch(searches):
@@ -72,5 +73,36 @@ def test_a_search_keeps_working_in_the_arrays_it_is_given(searches):
     calls, _ = searches
     big = _garbage(1 << 18, 0)
     for call in calls:
-        nodes, chain = search_kernel.search(*call, big)[-1]
+        nodes, chain, *_ = search_kernel.search(*call, big)[-1]
         assert np.shares_memory(nodes, big[0]) and np.shares_memory(chain, big[1])
+
+
+def test_the_bits_kept_from_search_to_search_read_as_empty_under_a_new_tag():
+    """A search's bits carry its tag: a byte of another tag reads as empty and is taken over whole;
+    when the tags start again, the bytes of the searches before are cleared."""
+    bit, set_bit, tagged, tags_in_turn = (
+        search_kernel._bit,
+        search_kernel._set_bit,
+        search_kernel._tagged,
+        search_kernel._TAGS,
+    )
+    dense, pushed, tags = search_kernel.no_scratch()[2:]
+    dense, pushed, tag = tagged(dense, pushed, tags, 64)  # (too small: fresh ones)
+    assert (tag, dense.shape[0], pushed.shape[0], tags[0]) == (1, 64, 64, 1)
+    first = dense
+    set_bit(dense, 8 * 5 + 2, np.uint8(tag))  # (cell-step 5, course 2)
+    set_bit(pushed, 8 * 9 + 4, np.uint8(tag))
+    assert bit(dense, 8 * 5 + 2, np.uint8(1)) and not bit(dense, 8 * 5 + 1, np.uint8(1))
+    dense, pushed, tag = tagged(dense, pushed, tags, 64)
+    assert tag == 2 and dense is first
+    assert not bit(dense, 8 * 5 + 2, np.uint8(2))  # (search 1's byte: empty to search 2)
+    set_bit(dense, 8 * 5 + 3, np.uint8(2))
+    assert bit(dense, 8 * 5 + 3, np.uint8(2)) and not bit(dense, 8 * 5 + 2, np.uint8(2))
+    set_bit(dense, 8 * 6 + 0, np.uint8(1))  # (left with tag 1 until the tags start again)
+    for want in range(3, tags_in_turn + 1):
+        dense, pushed, tag = tagged(dense, pushed, tags, 64)
+        assert tag == want
+        assert bit(dense, 8 * 6 + 0, np.uint8(1)) and bit(pushed, 8 * 9 + 4, np.uint8(1))  # (kept as they were)
+    dense, pushed, tag = tagged(dense, pushed, tags, 64)
+    assert tag == 1 and tags[0] == 1 and dense is first
+    assert not dense.any() and not pushed.any()  # (cleared: search 1's bytes would read as set)

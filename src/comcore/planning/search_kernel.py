@@ -351,8 +351,8 @@ def _rehashed(table):  # type: ignore[no-untyped-def]
 # The search's counters between runs of its loop (`_expand`), kept in one array.
 _SIZE, _COUNT, _TOP, _EXPANSIONS, _CHECKS, _BLOCKED_TO, _CLOSED = 0, 1, 2, 3, 4, 5, 6
 _CURSOR, _LAST_BUCKET, _FREE_RUN, _RUNS = 7, 8, 9, 10
-_STORE_TOP, _MEMO, _BIT_CLOSED = 11, 12, 13
-_STATE_SIZE = 14
+_STORE_TOP, _MEMO, _BIT_CLOSED, _TAG = 11, 12, 13, 14
+_STATE_SIZE = 15
 _NEED_ROOM = -1
 _COUNT_BITS = 24  # a memo's value: the offset of its vessels in the store, then how many (< 2**24)
 _COUNT_MASK = (1 << _COUNT_BITS) - 1
@@ -383,7 +383,15 @@ _PREFETCH_FROM = 1 << 15
 #: (replayed: 0.76 × for the moves, then 0.44 × for the table; docs/bench.md). The table keeps what
 #: was closed before the bits and from ``t_static`` on (whose keys are one for many steps and many
 #: ``g``), and what a search read is the cell-steps of both (:func:`_cell_steps`).
+#:
+#: The two sets of bits are kept with the node arrays (``scratch``) from search to search: made
+#: fresh, 39 MB took 38.6 ms in numba here, twice a search (the pages faulted in one by one; a
+#: crowd's last resorts on 256 × 256 spent a sixth of their time so). Each byte is a cell-step:
+#: its low five bits the courses (0-3, and 4: free), its high three the tag of the search that
+#: set them (1 to :data:`_TAGS`, taken in turn; a byte of another tag reads as empty), and the
+#: bytes are cleared only when the tags start again.
 _DENSE_SHARE = 8  # (the bits' bytes at most this many times the closed set's)
+_TAGS = 7
 # A closed set's row: (key, node | episodes in the node's key << 32), the node the last one closed
 # with that key: a state with no open episodes is dominated by that one if hers are none too,
 # without reading her row (a crowd's searches: a node read from memory far away at most pops).
@@ -470,8 +478,15 @@ def _grown_buckets(buckets, last, need):  # type: ignore[no-untyped-def]
 
 
 def no_scratch() -> tuple:  # type: ignore[type-arg]
-    """The ``scratch`` of a first search: none yet (:func:`_search` makes its own)."""
-    return np.empty((0, _NODE_COLUMNS), np.int32), np.empty(0, np.int32)
+    """The ``scratch`` of a first search: none yet (:func:`_search` makes its own). The node arrays
+    of a scratch may hold anything; its bits must be a search's (see :data:`_DENSE_SHARE`)."""
+    return (
+        np.empty((0, _NODE_COLUMNS), np.int32),
+        np.empty(0, np.int32),
+        np.zeros(1, np.uint8),
+        np.zeros(1, np.uint8),
+        np.zeros(1, np.int64),
+    )
 
 
 @njit(cache=True)
@@ -597,12 +612,13 @@ def _search(  # type: ignore[no-untyped-def]
     step asked about before (another course, another parent), and the zone walk that answers
     them was a quarter of the search's time.
 
-    Its nodes are kept in ``scratch = (nodes, chain)``, the arrays of an earlier search (their rows
+    Its nodes are kept in ``scratch = (nodes, chain, ...)``, the arrays of an earlier search (their rows
     are all written before they are read: what is left in them does not matter), grown if it
     runs out of them and returned for the next. A crowd's last resorts make a million nodes,
     80 bytes each then (40 now), and fresh arrays of that size every search — the memory faulted in from the
     system page by page, then copied as they doubled — were a third of their time (12 searches
-    of transit 500 on 128 × 128: 38 % of their samples in the kernel's page faults).
+    of transit 500 on 128 × 128: 38 % of their samples in the kernel's page faults). The scratch's
+    bits and their last tag (``dense, pushed, tags``) are kept the same way (:data:`_DENSE_SHARE`).
 
     The loop itself is :func:`_expand`; this makes its arrays and grows them between its runs
     (it stops before an expansion that might not have the room). No array is reassigned inside
@@ -613,7 +629,7 @@ def _search(  # type: ignore[no-untyped-def]
     sx, sy, course0, t0 = start
     tx, ty = goal
     fleet_size = fleet[3].shape[0]
-    nodes, chain = scratch  # chain: the node closed before with the same key (-1: none)
+    nodes, chain, dense, pushed, tags = scratch  # chain: the node closed before with the same key (-1: none)
     if nodes.shape[0] < 1024 or chain.shape[0] != nodes.shape[0]:
         nodes, chain = np.empty((1024, _NODE_COLUMNS), np.int32), np.empty(1024, np.int32)
     n_start = start_eps.shape[0]
@@ -650,8 +666,6 @@ def _search(  # type: ignore[no-untyped-def]
         n_resume += 1
     memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
-    dense = np.zeros(1, np.uint8)  # (one byte: not kept yet; see _DENSE_SHARE)
-    pushed = np.zeros(1, np.uint8)
     bit_closed = np.empty(1024, np.int64)  # the cell-steps of the states closed in the bits alone
     dense_size = max(2, ((t_static + 1) * water.shape[1] * width * 8 + 7) >> 3)
     state = np.zeros(_STATE_SIZE, np.int64)
@@ -683,9 +697,10 @@ def _search(  # type: ignore[no-untyped-def]
             pool = _room(pool, state[_TOP], 6 * fleet_size)
         if 2 * (state[_CLOSED] + 1) > closed.shape[0]:
             closed = _rehashed(closed)
-            if not rules and dense.shape[0] == 1 and closed.shape[0] * closed.strides[0] * _DENSE_SHARE >= dense_size:
-                dense = _dense_of(closed, nodes, chain, dense_size)
-                pushed = np.zeros(dense_size, np.uint8)  # (the closed ones are read from dense first)
+            if not rules and state[_TAG] == 0 and closed.shape[0] * closed.strides[0] * _DENSE_SHARE >= dense_size:
+                dense, pushed, tag = _tagged(dense, pushed, tags, dense_size)
+                _dense_fill(dense, np.uint8(tag), closed, nodes, chain)
+                state[_TAG] = tag
         if state[_STORE_TOP] + 6 * fleet_size > store.shape[0]:
             store = grown(store)
         if 2 * (state[_MEMO] + 6) > memo.shape[0]:
@@ -694,8 +709,28 @@ def _search(  # type: ignore[no-untyped-def]
             bit_closed = grown(bit_closed)
     read = bit_closed[: state[_BIT_CLOSED]]
     if found == 0:
-        return 0, np.empty((0, 2), np.int64), -1, 0, 0, state[_EXPANSIONS], closed, read, (nodes, chain)
-    return found, _cells(nodes, c), best, npen, more, state[_EXPANSIONS], closed, read, (nodes, chain)
+        return (
+            0,
+            np.empty((0, 2), np.int64),
+            -1,
+            0,
+            0,
+            state[_EXPANSIONS],
+            closed,
+            read,
+            (nodes, chain, dense, pushed, tags),
+        )
+    return (
+        found,
+        _cells(nodes, c),
+        best,
+        npen,
+        more,
+        state[_EXPANSIONS],
+        closed,
+        read,
+        (nodes, chain, dense, pushed, tags),
+    )
 
 
 @njit(cache=True)
@@ -719,7 +754,8 @@ def _expand(  # type: ignore[no-untyped-def]
     resume_at, resume_next = borrowed(resume_at), borrowed(resume_next)
     memo, store, dense, pushed = borrowed(memo), borrowed(store), borrowed(dense), borrowed(pushed)
     bit_closed = borrowed(bit_closed)
-    dense_on = dense.shape[0] > 1  # (rules off, a large search: _DENSE_SHARE)
+    tag = np.uint8(state[_TAG])  # (0: no bits kept; rules off, a large search: _DENSE_SHARE)
+    dense_on = tag > 0
     width, height = water.shape
     fleet_size = fleet[3].shape[0]
     size, count, top = state[_SIZE], state[_COUNT], state[_TOP]
@@ -762,10 +798,10 @@ def _expand(  # type: ignore[no-untyped-def]
         n_key = n_eps if t < t_static else 0
         skey = _state_key(x, y, h, t, t_static, width, height)
         nodes[n, 8] = n_key
-        if dense_on and n_key == 0 and _bit(dense, skey):
+        if dense_on and n_key == 0 and _bit(dense, skey, tag):
             continue  # closed by a state with no open episodes: dominated (as the walk below would find)
         if dense_on and n_key == 0 and t < t_static:
-            _set_bit(dense, skey)  # closed in the bits alone (its cell-step noted: what was read)
+            _set_bit(dense, skey, tag)  # closed in the bits alone (its cell-step noted: what was read)
             bit_closed[n_bit_closed] = skey >> 3
             n_bit_closed += 1
         else:
@@ -788,7 +824,7 @@ def _expand(  # type: ignore[no-untyped-def]
                 n_closed += 1
             closed[row, 0], closed[row, 1] = skey, n | (n_key << _NODE_BITS)
             if dense_on and n_key == 0:
-                _set_bit(dense, skey)
+                _set_bit(dense, skey, tag)
         expansions += 1
         for o in range(5):
             if h == _FREE:
@@ -871,12 +907,12 @@ def _expand(  # type: ignore[no-untyped-def]
             # into already: its pop would drop it (_DENSE_SHARE)
             if dense_on:
                 moved_key = _state_key(nx, ny, nh, t + 1, t_static, width, height)
-                if _bit(dense, moved_key):
+                if _bit(dense, moved_key, tag):
                     continue
                 if t + 1 < t_static:
-                    if _bit(pushed, moved_key):
+                    if _bit(pushed, moved_key, tag):
                         continue
-                    _set_bit(pushed, moved_key)
+                    _set_bit(pushed, moved_key, tag)
             count += 1
             g = t + 1 + npen
             if endless:
@@ -931,31 +967,50 @@ def _state_key(x, y, h, t, t_static, width, height):  # type: ignore[no-untyped-
 
 
 @njit(cache=True, inline="always")
-def _bit(bits, k):  # type: ignore[no-untyped-def]
-    """Bit ``k`` of a byte array."""
-    return ((bits[k >> 3] >> (k & 7)) & 1) == 1
+def _bit(bits, k, tag):  # type: ignore[no-untyped-def]
+    """Bit ``k`` of a byte array of tagged bits (:data:`_DENSE_SHARE`): set by the search of ``tag``."""
+    b = bits[k >> 3]
+    return (b >> 5) == tag and ((b >> (k & 7)) & 1) == 1
 
 
 @njit(cache=True, inline="always")
-def _set_bit(bits, k):  # type: ignore[no-untyped-def]
-    bits[k >> 3] |= np.uint8(1 << (k & 7))
+def _set_bit(bits, k, tag):  # type: ignore[no-untyped-def]
+    i = k >> 3
+    b = bits[i]
+    if (b >> 5) != tag:  # (a byte of an earlier search: none of its bits are this one's)
+        b = tag << 5
+    bits[i] = b | np.uint8(1 << (k & 7))
 
 
 @njit(cache=True)
-def _dense_of(closed, nodes, chain, size):  # type: ignore[no-untyped-def]
-    """The bits of :data:`_DENSE_SHARE` (``size`` bytes): one for each key of ``closed`` that a state
-    with no open episodes closed (the chain walked)."""
-    dense = np.zeros(size, np.uint8)
+def _tagged(dense, pushed, tags, size):  # type: ignore[no-untyped-def]
+    """``(dense, pushed, tag)`` for a search that starts keeping its bits (:data:`_DENSE_SHARE`): the
+    scratch's under the next tag after ``tags[0]`` (noted there), cleared first when the tags start
+    again — or fresh ones, if those have fewer than ``size`` bytes."""
+    if dense.shape[0] < size or pushed.shape[0] < size:
+        tags[0] = 1
+        return np.zeros(size, np.uint8), np.zeros(size, np.uint8), 1
+    tag = tags[0] % _TAGS + 1
+    if tag == 1:  # (the bytes of the searches before carry every other tag)
+        dense[:] = 0
+        pushed[:] = 0
+    tags[0] = tag
+    return dense, pushed, tag
+
+
+@njit(cache=True)
+def _dense_fill(dense, tag, closed, nodes, chain):  # type: ignore[no-untyped-def]
+    """Set the bits of :data:`_DENSE_SHARE` (tagged ``tag``): one for each key of ``closed`` that a
+    state with no open episodes closed (the chain walked)."""
     for i in range(closed.shape[0]):
         if closed[i, 1] < 0:
             continue
         key, m = closed[i, 0], closed[i, 1] & _NODE_MASK
         while m >= 0:
             if nodes[m, 8] == 0:
-                _set_bit(dense, key)
+                _set_bit(dense, key, tag)
                 break
             m = chain[m]
-    return dense
 
 
 @njit(cache=True)
