@@ -12,6 +12,7 @@ from comcore.model.geometry import HEADING_OF_DELTA, Cell
 
 __all__ = [
     "first_action",
+    "first_difference",
     "holds",
     "Departure",
     "Encounter",
@@ -145,6 +146,12 @@ class Splice:
 def holds(path: Path) -> tuple[int, ...]:
     """The steps ``t`` at which a vessel holds her cell (``path[t] == path[t-1]``): speed changes."""
     return tuple(compress(count(1), map(eq, path[1:], path)))  # (the loop in C: a plan is read whole)
+
+
+def first_difference(a: Path, b: Path) -> int:
+    """The first step at which the two plans are in different cells, or the shorter one's length if
+    they agree all along it (found in C: plans mostly agree for most of their length)."""
+    return next(compress(count(), map(ne, a, b)), min(len(a), len(b)))
 
 
 def first_action(old: Path, new: Path) -> str | None:

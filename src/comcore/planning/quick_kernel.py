@@ -38,20 +38,8 @@ def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[n
     for r in range(n):
         lo, hi = offsets[r], offsets[r + 1]
         longest = max(longest, hi - lo)
-        last = headings[r]
-        for i in range(lo + 1, hi):
-            dx, dy = xs[i] - xs[i - 1], ys[i] - ys[i - 1]
-            size = abs(dx) + abs(dy)
-            if size > 1:
-                return False
-            if size == 0:
-                if not holds:
-                    return False
-                continue
-            h = heading_of(dx, dy)
-            if last >= 0 and (h - last) % 4 == 2:
-                return False
-            last = h
+        if not _moves_ok(xs, ys, lo, hi, headings[r], holds):
+            return False
     # Each vessel-step's (step, cell), and each move's (step, edge): a repeat is a conflict (two
     # moves along one edge between the same steps are a swap, or two vessels in one cell before).
     cells = width * height
@@ -83,11 +71,24 @@ def moves_clean(xs, ys, heading):  # type: ignore[no-untyped-def]
     to a 4-neighbour, none the reverse of the one before it nor of the initial heading ``heading``
     (``-1`` for none). :func:`~comcore.planning.validate.motion_kept` reads a plan's splice
     alone when this holds."""
+    return _moves_ok(xs, ys, 0, xs.shape[0], heading, False)
+
+
+@njit(cache=True, inline="always")
+def _moves_ok(xs, ys, lo, hi, heading, holds):  # type: ignore[no-untyped-def]
+    """The motion rule on the plan at ``lo:hi`` of ``xs, ys`` from ``heading`` (``-1``: none): every
+    step a move to a 4-neighbour or, with ``holds``, a hold; no move the reverse of the one before
+    it, holds between them or not, nor of the initial heading."""
     last = heading
-    for i in range(1, xs.shape[0]):
+    for i in range(lo + 1, hi):
         dx, dy = xs[i] - xs[i - 1], ys[i] - ys[i - 1]
-        if abs(dx) + abs(dy) != 1:
+        size = abs(dx) + abs(dy)
+        if size > 1:
             return False
+        if size == 0:
+            if not holds:
+                return False
+            continue
         h = heading_of(dx, dy)
         if last >= 0 and (h - last) % 4 == 2:
             return False

@@ -30,14 +30,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from contextlib import nullcontext
 from dataclasses import dataclass
-from itertools import compress, count
+from itertools import compress
 from operator import ne
 from typing import Any
 
 from comcore.model.conflict import Conflict, ConflictKind, Path
 from comcore.model.geometry import Cell
 from comcore.model.scenario import AtGoal, Scenario
-from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, holds
+from comcore.model.solution import Departure, Encounter, Node, Splice, Unresolved, first_action, first_difference, holds
 from comcore.model.vessel import Vessel
 from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import tracks_for
@@ -460,8 +460,8 @@ def _same_track(old: Path, new: Path) -> bool:
     """``_without_holds(old) == _without_holds(new)``: the same cells in the same order, only held
     at other steps. Decided at the first step where they differ if neither holds there (they
     agree up to it, so their tracks part there); else read whole."""
-    k = next(compress(count(), map(ne, old, new)), None)  # (found in C)
-    if k is not None and (k == 0 or (old[k] != old[k - 1] and new[k] != new[k - 1])):
+    k = first_difference(old, new)
+    if k < len(old) and k < len(new) and (k == 0 or (old[k] != old[k - 1] and new[k] != new[k - 1])):
         return False
     return _without_holds(new) == _without_holds(old)
 

@@ -20,12 +20,10 @@ plan the same way.
 
 from __future__ import annotations
 
-from itertools import compress, count
-from operator import ne
-
 from comcore.model.conflict import Path
 from comcore.model.geometry import HEADING_OF_DELTA, Cell, Heading
 from comcore.model.scenario import AtGoal
+from comcore.model.solution import first_difference
 from comcore.planning import compiled
 from comcore.planning.path_arrays import xy_arrays
 
@@ -103,8 +101,7 @@ class Track:
     def agrees_until(self, other: Track) -> int:
         """A step up to which the two plans put the vessel in the same cells: the first where they
         differ, or where the shorter one ends (at or before the first difference)."""
-        a, b = self.path, other.path
-        return next(compress(count(), map(ne, a, b)), min(len(a), len(b)))  # (found in C)
+        return first_difference(self.path, other.path)
 
 
 def courses_of(path: Path, heading: Heading | None) -> list[Heading | None]:
