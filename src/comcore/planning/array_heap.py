@@ -7,13 +7,16 @@ whatever their shapes). (The space-time search keeps its open list as a bucket q
 
 Also the compiled loops' one way of growing an array that is full: :func:`grown` (1-d, doubled)
 and :func:`grown_rows` (2-d, its first rows kept); and :func:`sorted_unique`, ``np.unique`` of
-non-negative integers by radix sort.
+non-negative integers by radix sort. A large grown array is asked huge pages for before it is
+written (:mod:`.huge_pages`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
+
+from comcore.planning.huge_pages import ask_huge
 
 __all__ = ["before", "sift_up", "sift_down", "grown", "grown_rows", "sorted_unique"]
 
@@ -55,6 +58,7 @@ def sift_down(hf, hg, hn, size, f, g, n):  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def grown(a):  # type: ignore[no-untyped-def]
     out = np.empty(2 * a.shape[0], a.dtype)
+    ask_huge(out)
     out[: a.shape[0]] = a
     return out
 
@@ -63,6 +67,7 @@ def grown(a):  # type: ignore[no-untyped-def]
 def grown_rows(a, n, need):  # type: ignore[no-untyped-def]
     """A 2-d array of at least ``need`` rows (twice ``a``'s at least) with ``a``'s first ``n`` rows."""
     out = np.empty((max(2 * a.shape[0], need), a.shape[1]), a.dtype)
+    ask_huge(out)
     out[:n] = a[:n]
     return out
 

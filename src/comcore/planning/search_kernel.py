@@ -25,6 +25,7 @@ from numba import njit
 from comcore.planning.array_heap import grown, grown_rows, sorted_unique
 from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_of
+from comcore.planning.huge_pages import ask_huge
 from comcore.planning.prefetch import prefetch
 
 __all__ = ["search", "search_reading", "breaches_from", "no_scratch", "violations"]
@@ -340,7 +341,9 @@ def _first_row(table, key):  # type: ignore[no-untyped-def]
 @njit(cache=True)
 def _rehashed(table):  # type: ignore[no-untyped-def]
     """An open-addressing table twice the size, with the same rows."""
-    bigger = np.full((2 * table.shape[0], 2), -1, np.int64)
+    bigger = np.empty((2 * table.shape[0], 2), np.int64)
+    ask_huge(bigger)  # (before it is written: :mod:`.huge_pages`)
+    bigger[:] = -1
     for i in range(table.shape[0]):
         if table[i, 1] >= 0:
             j = _slot(bigger, table[i, 0])
@@ -989,7 +992,11 @@ def _tagged(dense, pushed, tags, size):  # type: ignore[no-untyped-def]
     again — or fresh ones, if those have fewer than ``size`` bytes."""
     if dense.shape[0] < size or pushed.shape[0] < size:
         tags[0] = 1
-        return np.zeros(size, np.uint8), np.zeros(size, np.uint8), 1
+        fresh = np.empty(size, np.uint8), np.empty(size, np.uint8)
+        for bits in fresh:
+            ask_huge(bits)  # (before they are written: :mod:`.huge_pages`)
+            bits[:] = 0
+        return fresh[0], fresh[1], 1
     tag = tags[0] % _TAGS + 1
     if tag == 1:  # (the bytes of the searches before carry every other tag)
         dense[:] = 0
