@@ -16,11 +16,14 @@ bounded by the number of states, ``5 · width · height``.
 
 from __future__ import annotations
 
+import os
+import threading
+import time
 from functools import lru_cache
 from heapq import heappop, heappush
 from typing import Protocol
 
-from comcore.errors import NoPathError
+from comcore.errors import InputError, NoPathError
 from comcore.model.conflict import Path
 from comcore.model.geometry import DELTAS
 from comcore.model.grid import Grid
@@ -85,9 +88,10 @@ class HeadingAStar:
         raise _no_path(vessel)
 
     @staticmethod
-    def _compiled(grid: Grid, vessel: Vessel) -> Path:
+    def _compiled(grid: Grid, vessel: Vessel, tables=None) -> Path:  # type: ignore[no-untyped-def]
+        """The compiled search, in ``tables`` (a thread's own: :func:`plan_all`) or the grid's."""
         astar_kernel = compiled.loops().astar_kernel  # (numba: imported on the first search)
-        tables = _tables(grid)
+        tables = tables or _tables(grid)
         (sx, sy), (gx, gy) = vessel.start, vessel.goal
         heading = -1 if vessel.heading is None else int(vessel.heading)
         cells = astar_kernel.find_path(
@@ -134,7 +138,93 @@ def _reconstruct(state: int, parent: dict[int, int], width: int) -> Path:
     return tuple(reversed(cells))
 
 
+#: Phase 1 hands the rest of a fleet to threads (:func:`plan_all`) once its compiled searches have
+#: taken this long each on average (seconds) with at least :data:`THREADED_REST` vessels left.
+#: Measured here (2 cores): 1000 vessels on 256 × 256 with 10 % land, 1.3 ms a search, 1.35 →
+#: 0.72 s on two threads; 1000 on open water, 0.09 ms a search, 86 → 100 ms (the Python around
+#: each search holds the lock the threads share), so short searches stay on one thread.
+THREADED_FROM_S = 5e-4
+THREADED_REST = 32
+THREADED_SAMPLE = 8  # (searches timed before the choice)
+#: The environment variable that sets how many threads phase 1 may use (1: one, the caller's).
+THREADS_VARIABLE = "COMCORE_THREADS"
+
+
+def threads() -> int:
+    """How many threads phase 1 may use: :data:`THREADS_VARIABLE` if set, else the processors this
+    process may run on (at most 8)."""
+    value = os.environ.get(THREADS_VARIABLE, "").strip()
+    if value:
+        if not value.isdigit() or int(value) < 1:
+            raise InputError("environment", THREADS_VARIABLE, f"must be a whole number of at least 1, not {value!r}")
+        return int(value)
+    usable = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else range(os.cpu_count() or 1)
+    return max(1, min(8, len(usable)))
+
+
 def plan_all(grid: Grid, vessels: tuple[Vessel, ...], finder: PathFinder | None = None) -> dict[str, Path]:
-    """Phase 1 for a fleet: ``{vessel id: path}`` in id order."""
-    finder = finder or HeadingAStar()
-    return {v.id: finder.find_path(grid, v) for v in sorted(vessels, key=lambda v: v.id)}
+    """Phase 1 for a fleet: ``{vessel id: path}`` in id order.
+
+    Each vessel's path depends on the grid and that vessel alone, so with the compiled search the
+    fleet may be planned on several threads (:func:`threads`; the kernel lets go of Python's lock
+    while it searches): once the searches so far have taken :data:`THREADED_FROM_S` each on
+    average and :data:`THREADED_REST` vessels or more are left, the rest are shared out among the
+    threads, each searching in tables of its own (the choice is made once, after
+    :data:`THREADED_SAMPLE` searches). The paths are the same either way, and so is a
+    failure: the vessel first in id order without a path is the one named."""
+    order = sorted(vessels, key=lambda v: v.id)
+    if finder is not None or not compiled.on():
+        finder = finder or HeadingAStar()
+        return {v.id: finder.find_path(grid, v) for v in order}
+    out: dict[str, Path] = {}
+    n = threads()
+    finder = HeadingAStar()
+    started = 0.0
+    for k, v in enumerate(order):
+        if k == 1:
+            started = time.perf_counter()  # (timed from the second: the first builds the grid's tables)
+        elif (
+            n > 1
+            and k > THREADED_SAMPLE
+            and len(order) - k >= THREADED_REST
+            and time.perf_counter() - started >= THREADED_FROM_S * (k - 1)
+        ):
+            out.update(_plan_threaded(grid, order[k:], n))
+            break
+        out[v.id] = finder.find_path(grid, v)
+    return {v.id: out[v.id] for v in order}
+
+
+def _plan_threaded(grid: Grid, order: list[Vessel], n: int) -> dict[str, Path]:
+    """``order``'s paths on ``n`` threads, the caller's among them, vessel ``k`` on thread ``k % n``;
+    raises the error of the first vessel in ``order`` that has no path."""
+    from comcore.planning.astar_kernel import Tables
+
+    compiled.loops()  # (imported before the threads start)
+    answers: dict[str, Path | Exception] = {}  # (each thread writes its own keys: dict items are atomic)
+    shared = _tables(grid)
+
+    def plan(i: int) -> None:
+        tables = shared if i == 0 else Tables.beside(shared)
+        finder = HeadingAStar()
+        for v in order[i::n]:
+            try:
+                answers[v.id] = (v.start,) if v.start == v.goal else finder._compiled(grid, v, tables)
+            except Exception as e:  # (raised by the caller, in id order, once every thread is done)
+                answers[v.id] = e
+
+    helpers = [threading.Thread(target=plan, args=(i,), name=f"comcore-phase-1-{i}") for i in range(1, n)]
+    for h in helpers:
+        h.start()
+    try:
+        plan(0)
+    finally:
+        for h in helpers:
+            h.join()
+    out: dict[str, Path] = {}
+    for v in order:
+        answer = answers[v.id]
+        if isinstance(answer, Exception):
+            raise answer
+        out[v.id] = answer
+    return out

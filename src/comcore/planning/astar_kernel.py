@@ -36,9 +36,21 @@ class Tables:
         self.g = np.zeros(states, np.int32)
         self.parent = np.full(states, -1, np.int32)
         self.stamp = np.zeros(states, np.int32)
-        # One stamp per search (next() on a count is atomic: two threads never share one; and a
-        # compiled search holds the GIL, so two never interleave on these tables).
+        # One stamp per search (next() on a count is atomic: two threads never share one). The search
+        # lets go of Python's lock (nogil), so two threads must not search in one set of tables at
+        # once: phase 1 on threads gives each its own (:meth:`beside`).
         self.marks = itertools.count(1)
+
+    @classmethod
+    def beside(cls, other: Tables) -> Tables:
+        """Tables of the same grid as ``other`` (its land shared, read only) for another thread."""
+        tables = cls.__new__(cls)
+        tables.land = other.land
+        tables.g = np.zeros_like(other.g)
+        tables.parent = np.full_like(other.parent, -1)
+        tables.stamp = np.zeros_like(other.stamp)
+        tables.marks = itertools.count(1)
+        return tables
 
 
 # find_path's counters, kept in a small array across the runs of its loop (_run).
@@ -46,7 +58,7 @@ _SIZE, _COUNTER, _FOUND = 0, 1, 2
 _NEED_ROOM, _NONE = -1, -2  # (_FOUND: the goal's state, or one of these)
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, gx, gy):  # type: ignore[no-untyped-def]
     """The cells of the path as rows ``(x, y)`` (``(0, 2)``: no path). ``mark`` is this search's stamp:
     a state's cost and parent count only where ``stamp`` holds it.
@@ -76,7 +88,7 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
         if counters[_SIZE] + 4 > hf.shape[0]:
             hf, hg, hc = grown(hf), grown(hg), grown(hc)
     n, k = 1, state
-    while parent[k] >= 0:
+    while parent[k] >= 0 and n <= parent.shape[0]:  # (a path visits a state once: bounded all the same)
         n += 1
         k = parent[k]
     out = np.empty((n, 2), np.int64)
