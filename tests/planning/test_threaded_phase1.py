@@ -79,3 +79,27 @@ def test_the_thread_count_defaults_to_the_processors(monkeypatch):
     assert 1 <= astar.threads() <= 8
     monkeypatch.setenv(astar.THREADS_VARIABLE, "5")
     assert astar.threads() == 5
+
+
+def test_two_solves_on_one_grid_in_two_threads_take_turns_in_its_tables(compiled_loops, monkeypatch):
+    # The caller's own threads, each planning a fleet on the same grid (the grid's tables shared):
+    # the search lets go of Python's lock, so without a lock of the tables' own they would mix.
+    import threading
+
+    monkeypatch.setenv(astar.THREADS_VARIABLE, "1")
+    sc = transit_scene(5, width=64, height=64, vessels=80, land=0.2)
+    grid = sc.grid
+    fleets = [sc.vessels, tuple(reversed(sc.vessels))]
+    alone = astar.plan_all(grid, fleets[0])
+    for _ in range(3):
+        got: list[dict] = [{}, {}]
+
+        def plan(i: int, got: list[dict] = got) -> None:
+            got[i] = astar.plan_all(grid, fleets[i])
+
+        runners = [threading.Thread(target=plan, args=(i,)) for i in range(2)]
+        for r in runners:
+            r.start()
+        for r in runners:
+            r.join()
+        assert got[0] == alone and got[1] == alone

@@ -94,10 +94,11 @@ class HeadingAStar:
         tables = tables or _tables(grid)
         (sx, sy), (gx, gy) = vessel.start, vessel.goal
         heading = -1 if vessel.heading is None else int(vessel.heading)
-        cells = astar_kernel.find_path(
-            tables.land, tables.g, tables.parent, tables.stamp, next(tables.marks),
-            grid.width, grid.height, sx, sy, heading, gx, gy,
-        )  # fmt: skip
+        with tables.lock:  # (the search lets go of Python's lock: one search at a time in these tables)
+            cells = astar_kernel.find_path(
+                tables.land, tables.g, tables.parent, tables.stamp, next(tables.marks),
+                grid.width, grid.height, sx, sy, heading, gx, gy,
+            )  # fmt: skip
         if not len(cells):
             raise _no_path(vessel)
         path = tuple(zip(*cells.T.tolist(), strict=True))  # (cells as tuples: zip makes them in C)

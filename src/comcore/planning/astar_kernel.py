@@ -10,6 +10,7 @@ tables are kept across the vessels of one grid and stamped per search instead of
 from __future__ import annotations
 
 import itertools
+import threading
 
 import numpy as np
 from numba import njit
@@ -38,8 +39,10 @@ class Tables:
         self.stamp = np.zeros(states, np.int32)
         # One stamp per search (next() on a count is atomic: two threads never share one). The search
         # lets go of Python's lock (nogil), so two threads must not search in one set of tables at
-        # once: phase 1 on threads gives each its own (:meth:`beside`).
+        # once: a search holds `lock` (two solves on one grid in two threads of the caller's take
+        # turns), and phase 1 on threads gives each thread tables of its own (:meth:`beside`).
         self.marks = itertools.count(1)
+        self.lock = threading.Lock()
 
     @classmethod
     def beside(cls, other: Tables) -> Tables:
@@ -50,6 +53,7 @@ class Tables:
         tables.parent = np.full_like(other.parent, -1)
         tables.stamp = np.zeros_like(other.stamp)
         tables.marks = itertools.count(1)
+        tables.lock = threading.Lock()
         return tables
 
 

@@ -16,6 +16,7 @@ Linux it does nothing.
 
 from __future__ import annotations
 
+import mmap
 import sys
 
 from llvmlite import ir
@@ -28,8 +29,8 @@ __all__ = ["ask_huge", "HUGE_FROM"]
 #: Arrays of at least this many bytes are asked huge pages for (two of them: 4 MB).
 HUGE_FROM = 1 << 22
 _PAGE = 4096
-_MADV_HUGEPAGE = 14  # (linux/mman.h)
-_LINUX = sys.platform.startswith("linux")
+_MADV_HUGEPAGE = getattr(mmap, "MADV_HUGEPAGE", None)  # (Linux only)
+_ASKED = sys.platform.startswith("linux") and _MADV_HUGEPAGE is not None
 
 
 @intrinsic
@@ -40,7 +41,7 @@ def _advise(typingctx, address, length):  # type: ignore[no-untyped-def]
 
     def codegen(context, builder, signature, args):  # type: ignore[no-untyped-def]
         i64, i32 = ir.IntType(64), ir.IntType(32)
-        if not _LINUX:
+        if not _ASKED:
             return ir.Constant(i64, 0)
         pointer = ir.IntType(8).as_pointer()
         advise = cgutils.get_or_insert_function(builder.module, ir.FunctionType(i32, [pointer, i64, i32]), "madvise")
