@@ -90,3 +90,22 @@ def test_last_visit_and_t_static_are_the_plain_definitions_whatever_was_asked_be
             assert index.t_static(exclude) == latest + 1  # (the step after the last arrival but hers)
     for cell in [(x, y) for x in range(7) for y in range(7)]:
         assert index.last_visit(cell, "a") == plain_last_visit(current, cell, "a")
+
+
+def test_a_track_made_already_is_entered_as_it_is_and_only_for_its_own_path():
+    from comcore.model import Heading
+    from comcore.planning.tracks import Track
+
+    for tables in (True, False):  # (a plan entered anew, then one replaced in the tables or not)
+        index = FleetIndex(AtGoal.LEAVE, {"a": Heading.E}, {"a": ((0, 0), (1, 0))}, tables=tables)
+        index.ensure_built()
+        path = ((0, 0), (1, 0), (2, 0))
+        made = Track(path, Heading.E, AtGoal.LEAVE)
+        made.arrays()  # (worked out once: kept, not worked out again)
+        index.set("a", path, made)
+        assert index.tracks["a"] is made and index.ends["a"] == 2
+        other = ((0, 0), (0, 1))
+        index.set("a", other, made)  # (a track of another path: not taken)
+        assert index.tracks["a"] is not made and index.tracks["a"].path is other
+        index.set("b", path, made)  # (a track with another heading than hers: not taken)
+        assert index.tracks["b"] is not made and index.tracks["b"].heading is None

@@ -73,16 +73,17 @@ class FleetIndex:
         return sorted(self.tracks)
 
     # -- updates ----------------------------------------------------------------------------
-    def set(self, vid: str, path: Path) -> None:
-        """Add ``vid``'s plan, or replace it."""
+    def set(self, vid: str, path: Path, track: Track | None = None) -> None:
+        """Add ``vid``'s plan, or replace it (``track``: its track made already, as this index makes
+        them — her heading, the index's ``at_goal`` — so that what it has worked out is kept)."""
         self.dirty.add(vid)
         if vid in self._tabled:
-            self._replace(vid, path)
+            self._replace(vid, path, track)
             return
         self.version += 1
         if vid in self.tracks:
             self.remove(vid)
-        track = Track(path, self.headings.get(vid), self.at_goal)
+        track = track if self._as_made(vid, path, track) else Track(path, self.headings.get(vid), self.at_goal)
         self.tracks[vid] = track
         self.ends[vid] = track.end
         heappush(self._by_end, (-track.end, vid))
@@ -97,12 +98,21 @@ class FleetIndex:
         if self.stay:  # only `stay` asks when a cell is visited last (a goal is taken after that)
             self._enter_visits(vid, track.path)
 
-    def _replace(self, vid: str, path: Path) -> None:
+    def _as_made(self, vid: str, path: Path, track: Track | None) -> bool:
+        """Whether ``track`` is ``path``'s as this index would make it for ``vid``."""
+        return (
+            track is not None
+            and track.path is path
+            and track.heading == self.headings.get(vid)
+            and track.stay == (self.at_goal is AtGoal.STAY)
+        )
+
+    def _replace(self, vid: str, path: Path, track: Track | None = None) -> None:
         """Swap a tabled plan for another, editing only the steps where the two differ (a replan keeps
         its prefix, and often resumes the old rest)."""
         self.version += 1
         old = self.tracks[vid]
-        new = Track(path, self.headings.get(vid), self.at_goal)
+        new = track if self._as_made(vid, path, track) else Track(path, self.headings.get(vid), self.at_goal)
         if new.end + 1 > self.horizon:
             self._extend(new.end + 1)  # under stay, the old plan's mooring is entered for the new steps too
         self.tracks[vid] = new

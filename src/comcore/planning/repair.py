@@ -260,6 +260,18 @@ def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # t
             path_arrays.forget(old.path)  # (its note would keep it alive to the end of the solve)
 
 
+def _enter(new: Mapping[str, Path], tracks: Mapping[str, Track], paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
+    """:func:`_apply` of one splice a vessel whose plans ``new`` and their ``tracks`` (as the index
+    makes them) are made already, by a trial: entered as they are, not spliced and worked out again."""
+    for vid, path in new.items():
+        old = index.tracks[vid]
+        paths[vid] = path
+        index.set(vid, path, tracks[vid])
+        watch.update(vid, old)
+        if old.path is not path:
+            path_arrays.forget(old.path)
+
+
 def _spliced(path: Path, s: Splice) -> Path:
     """``s.apply(path)``, its cell arrays noted from ``path``'s (:mod:`.path_arrays`) if those are."""
     out = s.apply(path)
@@ -305,7 +317,10 @@ def _paper_manoeuvre(scenario, vessels, paths, problem: Problem, certified, inde
     after = watch.earliest_if(changed, certified, problem.key[0])
     if after is not None and after.key <= problem.key:
         return None
-    _apply(outcome.splices, paths, index, watch)
+    if len(trial) == len(outcome.splices):  # (a splice a vessel, as the paper's are: entered as tried)
+        _enter(trial, changed, paths, index, watch)
+    else:
+        _apply(outcome.splices, paths, index, watch)
     return outcome
 
 
