@@ -316,3 +316,34 @@ def test_a_chunk_runs_the_compiled_loops_only_for_families_that_gain(vessels, co
     env = {k: v for k, v in os.environ.items() if k != "COMCORE_PURE_PYTHON"}
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
     assert json.loads(done.stdout) == {"rows": 2, "numba": loaded}
+
+
+def _phase_one_threads() -> int:
+    from comcore.planning.astar import threads
+
+    return threads()
+
+
+@pytest.mark.parametrize("set_by_caller", [None, "3"])
+def test_pool_workers_plan_phase_one_on_one_thread_unless_told(monkeypatch, set_by_caller):
+    from comcore.campaign.run import worker_pool
+    from comcore.planning.astar import THREADS_VARIABLE
+
+    monkeypatch.delenv(THREADS_VARIABLE, raising=False)
+    if set_by_caller:
+        monkeypatch.setenv(THREADS_VARIABLE, set_by_caller)
+    with worker_pool(2) as pool:
+        seen = {pool.submit(_phase_one_threads).result() for _ in range(4)}
+    assert seen == {int(set_by_caller or 1)}
+
+
+def test_the_local_dask_cluster_plans_phase_one_on_one_thread(monkeypatch):
+    pytest.importorskip("dask.distributed")
+    from dask.distributed import Client
+
+    from comcore.campaign.run import local_cluster
+    from comcore.planning.astar import THREADS_VARIABLE
+
+    monkeypatch.delenv(THREADS_VARIABLE, raising=False)
+    with local_cluster(1) as cluster, Client(cluster) as client:
+        assert client.submit(_phase_one_threads, pure=False).result(timeout=60) == 1

@@ -22,6 +22,7 @@ from comcore.campaign.evaluate import run_chunk
 from comcore.campaign.spec import CampaignSpec
 from comcore.campaign.store import ResultStore
 from comcore.errors import ComcoreError, MissingExtraError
+from comcore.planning.astar import THREADS_VARIABLE
 
 __all__ = ["EXECUTORS", "RunSummary", "run_campaign"]
 
@@ -98,20 +99,36 @@ def _progress(enabled: bool, total: int, done: int, name: str) -> tuple[Any, Cal
     return bar, lambda: bar.advance(task)
 
 
+def worker_pool(workers: int | None):  # type: ignore[no-untyped-def]
+    """The process executor's pool: one worker per processor (or ``workers``), phase 1 on one
+    thread in each (:func:`one_thread_each`)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    return ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, initializer=one_thread_each)
+
+
+def one_thread_each() -> None:
+    """In a worker of a campaign's pool: phase 1 on one thread (``COMCORE_THREADS=1``) unless the
+    campaign's caller set the variable. The workers fill the processors already, one chunk each;
+    a large scene's phase 1 on threads in each of them would only make them take turns
+    (:func:`comcore.planning.astar.threads`)."""
+    os.environ.setdefault(THREADS_VARIABLE, "1")
+
+
 def _run_pool(
     spec_doc: dict[str, Any],
     todo: list[tuple[str, int, int]],
     workers: int | None,
     store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
 ) -> None:
-    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures import FIRST_COMPLETED, wait
     from concurrent.futures.process import BrokenProcessPool
 
     remaining = list(todo)
     for _attempt in range(_POOL_RESTARTS + 1):
         if not remaining:
             return
-        pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1)
+        pool = worker_pool(workers)
         futures = {pool.submit(run_chunk, spec_doc, *c): c for c in remaining}
         broken = False
         try:
@@ -147,7 +164,7 @@ def _run_dask(
     store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
 ) -> None:
     try:
-        from dask.distributed import Client, LocalCluster, as_completed
+        from dask.distributed import Client, as_completed
     except ImportError:
         raise MissingExtraError("the dask executor needs dask.distributed: pip install 'comcore[dask]'") from None
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
@@ -155,9 +172,7 @@ def _run_dask(
     if address:
         client = Client(address, timeout="30s")
     else:
-        cluster = LocalCluster(
-            n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None
-        )
+        cluster = local_cluster(workers)
         client = Client(cluster)
     try:
         futures = {}
@@ -172,3 +187,17 @@ def _run_dask(
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+def local_cluster(workers: int | None):  # type: ignore[no-untyped-def]
+    """The dask executor's cluster when no scheduler is named: one worker process per processor
+    (or ``workers``), one thread each, phase 1 on one thread in each (:func:`one_thread_each`)."""
+    from dask.distributed import LocalCluster
+
+    return LocalCluster(
+        n_workers=workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        env={THREADS_VARIABLE: os.environ.get(THREADS_VARIABLE, "1")},
+    )
