@@ -46,7 +46,8 @@ class PathFinder(Protocol):
 class HeadingAStar:
     """The default phase-1 planner."""
 
-    def find_path(self, grid: Grid, vessel: Vessel) -> Path:
+    def find_path(self, grid: Grid, vessel: Vessel, tables=None) -> Path:  # type: ignore[no-untyped-def]
+        """``vessel``'s path; compiled, searched in ``tables`` if given (a thread's own: :func:`plan_all`)."""
         width, height = grid.width, grid.height
         blocked = _blocked(grid)
         sx, sy = vessel.start
@@ -54,7 +55,7 @@ class HeadingAStar:
         if vessel.start == vessel.goal:
             return (vessel.start,)
         if compiled.on():  # the same search, step for step (astar_kernel)
-            return self._compiled(grid, vessel)
+            return self._compiled(grid, vessel, tables)
         start = (sx + sy * width) * 5 + (_FREE if vessel.heading is None else int(vessel.heading))
         g_score = {start: 0}
         parent: dict[int, int] = {}
@@ -193,7 +194,7 @@ def plan_all(grid: Grid, vessels: tuple[Vessel, ...], finder: PathFinder | None 
             out.update(_plan_threaded(grid, order[k:], n))
             break
         out[v.id] = finder.find_path(grid, v)
-    return {v.id: out[v.id] for v in order}
+    return out  # (in id order: the rest, from the threads, in id order after the first)
 
 
 def _plan_threaded(grid: Grid, order: list[Vessel], n: int) -> dict[str, Path]:
@@ -210,7 +211,7 @@ def _plan_threaded(grid: Grid, order: list[Vessel], n: int) -> dict[str, Path]:
         finder = HeadingAStar()
         for v in order[i::n]:
             try:
-                answers[v.id] = (v.start,) if v.start == v.goal else finder._compiled(grid, v, tables)
+                answers[v.id] = finder.find_path(grid, v, tables)
             except Exception as e:  # (raised by the caller, in id order, once every thread is done)
                 answers[v.id] = e
 

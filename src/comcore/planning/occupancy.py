@@ -104,7 +104,7 @@ class FleetIndex:
             track is not None
             and track.path is path
             and track.heading == self.headings.get(vid)
-            and track.stay == (self.at_goal is AtGoal.STAY)
+            and track.stay == self.stay
         )
 
     def _replace(self, vid: str, path: Path, track: Track | None = None) -> None:

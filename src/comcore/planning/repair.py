@@ -252,24 +252,19 @@ def _record(nodes, encounters, problem, encounter, splices) -> None:  # type: ig
 
 def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
     for s in splices:
-        old = index.tracks[s.vessel]
-        paths[s.vessel] = _spliced(paths[s.vessel], s)
-        index.set(s.vessel, paths[s.vessel])
-        watch.update(s.vessel, old)
-        if old.path is not paths[s.vessel]:
-            path_arrays.forget(old.path)  # (its note would keep it alive to the end of the solve)
+        _enter({s.vessel: _spliced(paths[s.vessel], s)}, {}, paths, index, watch)
 
 
 def _enter(new: Mapping[str, Path], tracks: Mapping[str, Track], paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
-    """:func:`_apply` of one splice a vessel whose plans ``new`` and their ``tracks`` (as the index
-    makes them) are made already, by a trial: entered as they are, not spliced and worked out again."""
+    """The plans ``new`` entered in ``paths``, the index and the watch, vessel by vessel, with their
+    ``tracks`` where a trial made them already (as the index makes them: not worked out again)."""
     for vid, path in new.items():
         old = index.tracks[vid]
         paths[vid] = path
-        index.set(vid, path, tracks[vid])
+        index.set(vid, path, tracks.get(vid))
         watch.update(vid, old)
         if old.path is not path:
-            path_arrays.forget(old.path)
+            path_arrays.forget(old.path)  # (its note would keep it alive to the end of the solve)
 
 
 def _spliced(path: Path, s: Splice) -> Path:
