@@ -109,6 +109,29 @@ def test_targets_are_worked_out_from_the_rows():
 
 
 @pytest.mark.parametrize(
+    ("peaks", "verdict"),
+    [
+        ({}, "not measured (too few large instances)"),  # only the two small instances
+        ({10_000: 3.0, 40_000: 11.0, 160_000: 40.0}, "met"),  # linear, and a constant
+        ({10_000: 3.0, 40_000: 8.0, 160_000: 20.0}, "met"),  # sublinear
+        ({10_000: 3.0, 40_000: 20.0, 160_000: 300.0}, "not met"),  # quadratic in the cells
+        ({10_000: 3.0, 12_000: 3.5, 14_000: 4.0}, "not measured (too few large instances)"),  # no range
+    ],
+)
+def test_the_memory_target_is_the_growth_of_the_peak_with_the_path_cells(peaks, verdict):
+    rows = [
+        _row("scaling", "comcore", 2, 0.001, phase1_s=0.0006, phase2_s=0.0004, peak_mb=0.1, path_cells=20),
+        _row("scaling", "comcore", 10, 0.01, phase1_s=0.004, phase2_s=0.006, peak_mb=1.0, path_cells=400),
+        _row("scaling", "comcore", 1000, None, note="stopped at the 60 s limit"),
+    ]
+    rows += [_row("open", "comcore", 100, 0.1, peak_mb=mb, path_cells=cells) for cells, mb in peaks.items()]
+    found = {t: (said, v) for t, said, v in bench_run.targets(rows)}
+    said, v = found["memory linear in the total length of the paths"]
+    assert v == verdict
+    assert "1 not traced" in said and f"over {len(peaks) + 2} instances" in said
+
+
+@pytest.mark.parametrize(
     ("durations", "runs", "best"),
     [
         ([0.125] * 30, 8, 0.125),  # short: repeated within a second in all

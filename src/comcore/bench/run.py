@@ -29,7 +29,7 @@ ratio.
 Each run happens in a forked child (so a slow instance is stopped at the time limit and
 memory is measured in isolation; the scene is made before, so that the limit is the solver's
 alone): the wall time of ``solve``, its phase-1 and phase-2 times, and the peak of Python
-allocations (tracemalloc, in a second, traced run when the first took under 10 s).
+allocations (tracemalloc, in a second, traced run when the first took under :data:`TRACED_UNDER_S`).
 """
 
 from __future__ import annotations
@@ -167,6 +167,13 @@ def instances(quick: bool) -> Iterator[Instance]:
             yield Instance("movingai", f"{Path(map_name).stem}-k{k}", _movingai(map_name, scen, k), k, 32, 0.0)
 
 
+#: A solve that took less than this is run again under tracemalloc for its peak memory. Tracing costs
+#: a Python-bound solve 2–3.5 × its time (random 1000 on 256 × 256: 0.4 → 1.4 s) but a kernel-bound
+#: one little (transit 500 on 128 × 128: 11.1 → 12.3 s), so the largest solved instances are traced
+#: too: the memory target is judged on them (:func:`targets`).
+TRACED_UNDER_S = 30.0
+
+
 def _ours(sc: Scenario, queue: Any) -> None:
     from comcore.errors import NoPathError
     from comcore.planning.solver import solve
@@ -190,7 +197,7 @@ def _ours(sc: Scenario, queue: Any) -> None:
         "motion_valid": sol.solved,
         "note": "" if sol.solved else sol.unresolved[0].reason,
     }
-    traced = total < 10.0
+    traced = total < TRACED_UNDER_S
     queue.put({**row, "more": traced})  # the timing is safe even if the traced run below is stopped
     if traced:
         tracemalloc.start()
@@ -406,20 +413,50 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
                 "met" if not slow else "not met",
             )
         )
-    per_cell = [
-        r["peak_mb"] * 1024 / r["path_cells"]
-        for r in ours
-        if r["suite"] == "scaling" and r.get("peak_mb") and r.get("path_cells")
-    ]
-    if per_cell:
-        out.append(
-            (
-                "memory linear in the total length of the paths",
-                f"{min(per_cell):.1f}–{max(per_cell):.1f} KB per path cell over {len(per_cell)} transit instances",
-                "see the table (peak MB against path cells)",
-            )
-        )
+    memory = _memory_target(ours)
+    if memory is not None:
+        out.append(memory)
     return out
+
+
+#: The memory target is judged on the instances whose plans have at least this many cells in all,
+#: where what a solve needs whatever its size (the interpreter's, the first arrays) no longer counts.
+MEMORY_FROM_CELLS = 10_000
+#: ... and met if their peak grows no faster than linearly with the cells: a least-squares slope of
+#: log peak on log cells of at most this (1: linear; a search-bound crowd adds a constant per grid).
+MEMORY_SLOPE = 1.1
+
+
+def _memory_target(ours: list[dict[str, Any]]) -> tuple[str, str, str] | None:
+    """``memory linear in the total length of the paths``, from the traced peaks (tracemalloc) of the
+    transit and random-traffic instances: the KB per path cell, and the slope of log peak on log
+    cells over the instances of :data:`MEMORY_FROM_CELLS` cells or more."""
+    import math
+
+    measured = [
+        (r["path_cells"], r["peak_mb"])
+        for r in ours
+        if r["suite"] in ("scaling", "open") and r.get("peak_mb") and r.get("path_cells")
+    ]
+    if not measured:
+        return None
+    per_cell = [mb * 1024 / cells for cells, mb in measured]
+    large = [(math.log(cells), math.log(mb)) for cells, mb in measured if cells >= MEMORY_FROM_CELLS]
+    unmeasured = [r for r in ours if r["suite"] in ("scaling", "open") and not r.get("peak_mb")]
+    said = f"{min(per_cell):.1f}–{max(per_cell):.1f} KB per path cell over {len(measured)} instances"
+    if unmeasured:
+        said += f" ({len(unmeasured)} not traced: unsolved, or over {TRACED_UNDER_S:g} s)"
+    if len(large) < 3 or max(x for x, _ in large) - min(x for x, _ in large) < math.log(4):
+        return ("memory linear in the total length of the paths", said, "not measured (too few large instances)")
+    mx = sum(x for x, _ in large) / len(large)
+    my = sum(y for _, y in large) / len(large)
+    slope = sum((x - mx) * (y - my) for x, y in large) / sum((x - mx) ** 2 for x, _ in large)
+    big = [mb * 1024 / cells for cells, mb in measured if cells >= MEMORY_FROM_CELLS]
+    said += (
+        f"; {min(big):.2f}–{max(big):.2f} KB over the {len(large)} instances of {MEMORY_FROM_CELLS:,} path cells"
+        f" or more, peak ∝ cells^{slope:.2f}"
+    )
+    return ("memory linear in the total length of the paths", said, "met" if slope <= MEMORY_SLOPE else "not met")
 
 
 def _markdown(rows: list[dict[str, Any]]) -> str:
