@@ -12,6 +12,7 @@ from comcore.demo import scenario_path
 
 HEAD_ON = str(scenario_path("paper-head-on"))
 CROSSING = str(scenario_path("paper-crossing"))
+GEO = str(scenario_path("lake-geo"))
 
 
 def test_solve_writes_the_solution_file(tmp_path, capsys):
@@ -77,6 +78,32 @@ def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, te
     assert not out.exists()
 
 
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["solve", HEAD_ON, "-o", "{blocked}/sol.json"],
+        ["plot", HEAD_ON, "-o", "{blocked}/fig.png"],
+        ["demo", "--out", "{blocked}/demo"],
+        ["bench", "--quick", "--no-peers", "-o", "{blocked}/bench"],  # (said at once, before the run)
+        ["export", "{solution}", "--format", "geojson", "-o", "{blocked}/missions"],
+        ["simulate", HEAD_ON, "-o", "{blocked}/trace.csv"],
+    ],
+)
+def test_an_output_place_that_cannot_be_written_exits_2_with_one_line(tmp_path, capsys, command):
+    blocked = tmp_path / "a-file"
+    blocked.write_text("not a folder")
+    solution = tmp_path / "geo.json"
+    if "{solution}" in command:
+        assert main(["solve", GEO, "-o", str(solution)]) == 0
+    args = [a.format(blocked=blocked, solution=solution) for a in command]
+    capsys.readouterr()
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"comcore: error: {blocked}: is a file where a folder is needed"]
+    assert blocked.read_text() == "not a folder"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a-file"] + (["geo.json"] if "{solution}" in command else [])
+
+
 def test_missing_file_exits_2(tmp_path, capsys):
     assert main(["solve", str(tmp_path / "nope.yaml")]) == 2
     assert "no such file" in capsys.readouterr().err
@@ -116,6 +143,27 @@ def test_plot_from_files(tmp_path):
     main(["solve", CROSSING, "-o", str(sol)])
     fig = tmp_path / "fig.png"
     assert main(["plot", CROSSING, str(sol), "-o", str(fig)]) == 0
+    assert fig.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_plot_refuses_another_scenario_s_solution_but_draws_an_unresolved_one(tmp_path, capsys):
+    ten = str(scenario_path("paper-ten-vessels"))
+    sol = tmp_path / "ten.json"
+    assert main(["solve", ten, "-o", str(sol)]) == 0
+    capsys.readouterr()
+    fig = tmp_path / "fig.png"
+    assert main(["plot", HEAD_ON, str(sol), "-o", str(fig)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"comcore: error: {sol}: paths: not a plan for paper-head-on: ")
+    assert not fig.exists()
+    swap = tmp_path / "swap.yaml"  # reciprocal courses in adjacent cells: a swap, which the paper's rules cannot see
+    swap.write_text(
+        "grid: {width: 7, height: 7}\nvessels:\n  - {id: red, start: [2, 3], goal: [6, 3], heading: E}\n"
+        "  - {id: blue, start: [3, 3], goal: [0, 3], heading: W}\n"
+    )
+    literal = tmp_path / "literal.json"
+    assert main(["solve", str(swap), "--method", "paper", "-o", str(literal)]) == 1  # unresolved, written
+    assert main(["plot", str(swap), str(literal), "-o", str(fig)]) == 0
     assert fig.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -215,6 +263,26 @@ def test_simulate_json_summary_and_offline(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert summary["replans"] == 0 and summary["all_arrived"] and summary["min_separation_m"] > 5
     assert set(summary["vessels"]["red"]) >= {"time_s", "phase1_time_s", "distance_m", "phase1_distance_m"}
+
+
+def _strict_json(text):
+    def refuse(name):
+        raise ValueError(f"{name} is not JSON")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_a_lone_vessel_s_simulation_has_no_closest_approach_and_its_json_is_strict(tmp_path, capsys):
+    lone = tmp_path / "lone.yaml"
+    lone.write_text("grid: {width: 5, height: 5}\nvessels: [{id: a, start: [0, 2], goal: [4, 2], heading: E}]\n")
+    assert main(["simulate", str(lone), "--json"]) == 0
+    summary = _strict_json(capsys.readouterr().out)
+    assert summary["min_separation_m"] is None and summary["min_hull_clearance_m"] is None
+    assert summary["min_separation_t"] is None and summary["all_arrived"]
+    assert main(["simulate", str(lone)]) == 0
+    assert "no closest approach: no two vessels at sea at one time" in capsys.readouterr().out
+    assert main(["solve", str(lone), "--json"]) == 0
+    _strict_json(capsys.readouterr().out)
 
 
 @pytest.mark.parametrize("args", [["--dt", "0"], ["--dt", "5"], ["--trigger-cells", "-1"]])

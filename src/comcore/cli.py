@@ -7,6 +7,7 @@ fails ``check``); 2 bad input (one line naming the file, the field, the problem)
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -235,6 +236,10 @@ def _demo(args: argparse.Namespace) -> int:
     return EXIT_UNSOLVED if run_demo(Path(args.out)) else EXIT_OK
 
 
+#: What makes a solution another scenario's (``validate_plan``'s kinds): ``plot`` refuses it.
+_FOREIGN = ("missing", "unknown", "start", "goal", "jump", "off-grid", "land")
+
+
 def _plot(args: argparse.Namespace) -> int:
     from comcore.viz.figure import save_plan_figure
 
@@ -242,6 +247,11 @@ def _plot(args: argparse.Namespace) -> int:
     solution = None
     if args.solution:
         solution = read_solution(args.solution)
+        # Drawn whatever its conflicts or reversals (an unresolved plan is what one wants to see), but
+        # only on its own scenario: another's vessels, starts or cells would make a figure that lies.
+        foreign = [p for p in validate_plan(scenario, solution.paths, holds_allowed=True) if p.kind in _FOREIGN]
+        if foreign:
+            raise InputError(args.solution, "paths", f"not a plan for {scenario.name}: {foreign[0].message}")
     save_plan_figure(args.out, scenario, solution)
     print(f"wrote {args.out}")
     return EXIT_OK
@@ -278,7 +288,7 @@ def _simulate(args: argparse.Namespace) -> int:
 
         save_animation(args.animate, result, progress=sys.stderr.isatty())
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print(json.dumps(summary, indent=2, allow_nan=False))
     else:
         print("\n".join(_simulation_lines(summary)))
     bad = summary["disagreements"] or summary["failed_replans"] or not summary["all_arrived"]
@@ -288,7 +298,7 @@ def _simulate(args: argparse.Namespace) -> int:
                 f"comcore: error: t={e['t']} s: vessels {', '.join(e['vessels'])} disagree: {e['detail']}",
                 file=sys.stderr,
             )
-    if summary["min_hull_clearance_m"] < 0:
+    if summary["min_hull_clearance_m"] is not None and summary["min_hull_clearance_m"] < 0:
         print(f"comcore: error: hulls touch at t={summary['min_separation_t']} s", file=sys.stderr)
         bad = True
     return EXIT_UNSOLVED if bad else EXIT_OK
@@ -298,9 +308,13 @@ def _simulation_lines(summary: dict) -> list[str]:  # type: ignore[type-arg]
     lines = [
         f"{summary['scenario']}: simulated, step {summary['step_s']} s per cell; "
         f"{summary['replans']} replan(s), {summary['disagreements']} disagreement(s)",
-        f"  closest approach {summary['min_separation_m']:.2f} m between "
-        f"{' and '.join(summary['min_separation_vessels'] or [])}"
-        f" at t={summary['min_separation_t']} s (hull clearance {summary['min_hull_clearance_m']:.2f} m)",
+        (
+            f"  closest approach {summary['min_separation_m']:.2f} m between "
+            f"{' and '.join(summary['min_separation_vessels'])}"
+            f" at t={summary['min_separation_t']} s (hull clearance {summary['min_hull_clearance_m']:.2f} m)"
+            if summary["min_separation_m"] is not None
+            else "  no closest approach: no two vessels at sea at one time"
+        ),
     ]
     for e in summary["events"]:
         agreed = "agreed" if e["agreed"] else "DISAGREED"
@@ -331,11 +345,17 @@ def _ais(args: argparse.Namespace) -> int:
     from comcore.io.ais_scenario import encounters, scenario_from_ais
     from comcore.io.atomic import write_text_atomic
     from comcore.io.scenario_file import scenario_to_mapping
+    from comcore.model.grid import cell_size_problem
 
     try:
         at = parse_time(args.at) if args.at else None
     except ValueError as exc:
         raise InputError("--at", None, str(exc)) from None
+    for option, value, unit in (("--dcpa", args.dcpa, "metres"), ("--tcpa", args.tcpa, "seconds")):
+        if args.encounters and not (math.isfinite(value) and value > 0):
+            raise InputError(option, None, f"must be a positive number of {unit}, not {value:g}")
+    if not args.encounters and not (math.isfinite(args.horizon) and args.horizon > 0):
+        raise InputError("--horizon", None, f"must be a positive number of seconds, not {args.horizon:g}")
     reports, skipped = read_reports(args.files)
     if args.encounters:
         when, found = encounters(reports, at, dcpa_m=args.dcpa, tcpa_s=args.tcpa)
@@ -345,8 +365,10 @@ def _ais(args: argparse.Namespace) -> int:
         return EXIT_OK
     lat, lon = _pair(args.origin, "--origin", float)
     width, height = _pair(args.size, "--size", int)
-    if args.cell is None or not args.cell > 0:
-        raise InputError("--cell", None, "must be a positive number of metres")
+    if args.cell is None:
+        raise InputError("--cell", None, "is required to make a scenario (or use --encounters)")
+    if cell_size_problem(args.cell) is not None:
+        raise InputError("--cell", None, str(cell_size_problem(args.cell)))
     if not (-85 <= lat <= 85 and -180 <= lon <= 180):
         raise InputError("--origin", None, f"({lat}, {lon}) is not a usable position")
     if not (0 < width <= 4096 and 0 < height <= 4096):

@@ -7,6 +7,7 @@ from importlib import resources
 from pathlib import Path
 
 from comcore.api import solve
+from comcore.io.atomic import make_folder
 from comcore.io.scenario_file import load_scenario
 from comcore.io.solution_file import write_solution
 from comcore.report import summary_lines
@@ -45,7 +46,7 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: boo
     from comcore.viz.figure import save_plan_figure
     from comcore.viz.motion import save_animation, save_run_figure
 
-    out_dir.mkdir(parents=True, exist_ok=True)
+    make_folder(out_dir)
     failures = 0
     for name in DEMO_SCENARIOS:
         scenario = load_scenario(scenario_path(name))
@@ -62,7 +63,8 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: boo
         scenario = load_scenario(scenario_path(name))
         result = simulate(scenario, None, SimConfig(trigger_cells=3.0))
         summary = summarise(result)
-        failures += bool(summary["disagreements"] or summary["min_hull_clearance_m"] < 0 or not summary["all_arrived"])
+        touching = summary["min_hull_clearance_m"] is not None and summary["min_hull_clearance_m"] < 0
+        failures += bool(summary["disagreements"] or touching or not summary["all_arrived"])
         events = "; ".join(f"t={e['t']:.0f} s {', '.join(e['encounters'])}" for e in summary["events"])
         echo(
             f"{name}: {summary['replans']} replan(s) [{events}], {summary['disagreements']} disagreement(s); "

@@ -11,6 +11,7 @@ __all__ = [
     "InputError",
     "ScenarioError",
     "SolutionFileError",
+    "OutputError",
     "NoPathError",
     "MissingExtraError",
 ]
@@ -37,6 +38,12 @@ class ScenarioError(InputError):
 
 class SolutionFileError(InputError):
     """A solution file cannot be read as ``comcore.solution/1``."""
+
+
+class OutputError(InputError, OSError):
+    """A file or folder comcore was asked to write cannot be written (no such place, no permission,
+    a full disk): names it and the system's reason. Also an :class:`OSError`, so that a caller who
+    catches those around a write still does."""
 
 
 class NoPathError(ComcoreError):

@@ -82,6 +82,10 @@ def test_spec_is_checked():
         spec_from_mapping(dict(SPEC, colour=1), "bad.yaml")
     with pytest.raises(InputError, match="steps"):
         spec_from_mapping(dict(SPEC, steps=["solve", "fly"]), "bad.yaml")
+    for size in (float("inf"), float("nan"), 0, True, "10"):  # the scenario files' rule (model.grid.cell_size_problem)
+        family = dict(SPEC["families"][0], grid={"width": 10, "height": 10, "cell_size": size})
+        with pytest.raises(InputError, match=r"families\[0\]\.grid\.cell_size: must be a positive number of metres"):
+            spec_from_mapping(dict(SPEC, families=[family]), "bad.yaml")
 
 
 def test_results_have_one_row_per_scene(serial):
@@ -161,6 +165,27 @@ def test_dask_on_a_real_local_cluster_gives_the_same_rows(serial, tmp_path):
         assert rows(tmp_path / "d") == rows(out)
     finally:
         cluster.close()
+
+
+@pytest.mark.parametrize(
+    ("address", "said"),
+    [
+        ("tcp://127.0.0.1:{port}", "no Dask scheduler answered at tcp://127.0.0.1:{port}: "),  # nobody listens there
+        ("nonsense", "not a Dask scheduler address: "),
+    ],
+)
+def test_a_scheduler_that_does_not_answer_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch, address, said):
+    from comcore.campaign import run as campaign_run
+
+    monkeypatch.setattr(campaign_run, "CONNECT_TIMEOUT_S", 1)
+    port = free_port()
+    address = address.format(port=port)
+    out = tmp_path / "d"
+    args = ["campaign", str(write_spec(tmp_path)), "-o", str(out), "--executor", "dask", "--scheduler", address]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"comcore: error: --scheduler: {said.format(port=port)}")
+    assert not out.exists()  # (connected before anything is written)
 
 
 def slow_spec(tmp_path):

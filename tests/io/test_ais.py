@@ -131,6 +131,14 @@ def test_cli_ais_writes_a_scenario_that_solves(tmp_path, capsys):
         ["--origin", "57,10", "--size", "5", "--cell", "10"],
         ["--origin", "57,10", "--size", "5,5"],
         ["--at", "yesterday", "--encounters"],
+        ["--origin", "57.675,10.55", "--size", "60,60", "--cell", "inf"],  # (a scenario no reader would take)
+        ["--origin", "57.675,10.55", "--size", "60,60", "--cell", "nan"],
+        ["--origin", "nan,10.55", "--size", "60,60", "--cell", "100"],
+        ["--origin", "57.675,10.55", "--size", "60,60", "--cell", "100", "--horizon", "nan"],
+        ["--origin", "57.675,10.55", "--size", "60,60", "--cell", "100", "--horizon", "-5"],
+        ["--encounters", "--dcpa", "nan"],
+        ["--encounters", "--dcpa", "-1"],
+        ["--encounters", "--tcpa", "inf"],
     ],
 )
 def test_cli_ais_bad_options(tmp_path, capsys, args):

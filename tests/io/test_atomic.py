@@ -7,6 +7,7 @@ import sys
 
 import pytest
 
+from comcore.errors import OutputError
 from comcore.io.atomic import write_bytes_atomic, write_text_atomic
 
 posix_only = pytest.mark.skipif(os.name != "posix", reason="permission bits are POSIX")
@@ -51,6 +52,18 @@ def test_nothing_is_left_beside_the_file_and_a_failed_write_leaves_the_old_one(t
         raise OSError("disk full")
 
     monkeypatch.setattr(os, "fsync", crash)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(OutputError, match="solution.json: cannot be written: disk full"):
         write_bytes_atomic(path, b"two")
     assert path.read_bytes() == b"one" and [p.name for p in tmp_path.iterdir()] == ["solution.json"]
+
+
+def test_a_place_that_cannot_be_written_is_an_output_error_and_an_os_error(tmp_path):
+    (tmp_path / "plans").write_text("a file where a folder should be")
+    with pytest.raises(OutputError) as caught:
+        write_text_atomic(tmp_path / "plans" / "red.plan", "{}")
+    assert isinstance(caught.value, OSError) and caught.value.source == str(tmp_path / "plans")
+    target = tmp_path / "folder"
+    target.mkdir()
+    with pytest.raises(OutputError, match="cannot be written"):
+        write_text_atomic(target, "x")  # a folder is in the place of the file
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["folder", "plans"] and not any(target.iterdir())

@@ -44,7 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from comcore.bench.timing import best_of
-from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
 from comcore.model.scenario import AtGoal, Scenario
 
 __all__ = ["Instance", "instances", "run_bench"]
@@ -247,6 +247,7 @@ def run_bench(
 ) -> list[dict[str, Any]]:
     """Run every instance (comcore, and the peers where the suite has them); write CSV, markdown, plot."""
     out = Path(out_dir)
+    make_folder(out)  # (a place that cannot be written is said before the minutes of the run, not after)
     rows: list[dict[str, Any]] = []
     peer_names: tuple[str, ...] = ()
     # Imported here, once: the forked children inherit them, so no import is timed as solving.

@@ -21,7 +21,7 @@ from typing import Any
 from comcore.campaign.evaluate import run_chunk
 from comcore.campaign.spec import CampaignSpec
 from comcore.campaign.store import ResultStore
-from comcore.errors import ComcoreError, MissingExtraError
+from comcore.errors import ComcoreError, InputError, MissingExtraError
 from comcore.planning.astar import THREADS_VARIABLE
 
 __all__ = ["EXECUTORS", "RunSummary", "run_campaign"]
@@ -51,13 +51,16 @@ def run_campaign(
 ) -> RunSummary:
     import time
 
-    store = ResultStore(out_dir)
-    store.open(spec_doc)
-    chunks = spec.chunks()
-    todo = [c for c in chunks if not store.done(c[0], c[1])]
-    t0 = time.perf_counter()
-    bar, advance = _progress(progress, len(chunks), len(chunks) - len(todo), spec.name)
+    # The dask executor connects first: a scheduler that does not answer is said before anything is written.
+    dask = _dask_client(workers, scheduler) if executor == "dask" else None
+    bar = None
     try:
+        store = ResultStore(out_dir)
+        store.open(spec_doc)
+        chunks = spec.chunks()
+        todo = [c for c in chunks if not store.done(c[0], c[1])]
+        t0 = time.perf_counter()
+        bar, advance = _progress(progress, len(chunks), len(chunks) - len(todo), spec.name)
 
         def store_chunk(chunk: tuple[str, int, int], rows: list[dict[str, Any]]) -> None:
             store.write_chunk(chunk[0], chunk[1], rows)
@@ -69,12 +72,15 @@ def run_campaign(
         elif executor == "process":
             _run_pool(spec_doc, todo, workers, store_chunk)
         elif executor == "dask":
-            _run_dask(spec_doc, todo, workers, scheduler, store_chunk)
+            assert dask is not None
+            _run_dask(spec_doc, todo, dask[0], store_chunk)
         else:
             raise ValueError(f"executor must be one of {EXECUTORS}")
     finally:
         if bar is not None:
             bar.stop()
+        if dask is not None:
+            _close(*dask)
     rows = store.finalise(spec)
     return RunSummary(len(chunks), len(chunks) - len(todo), len(todo), rows, time.perf_counter() - t0)
 
@@ -156,37 +162,51 @@ def _run_pool(
         raise ComcoreError(f"workers kept dying: {len(remaining)} chunk(s) not done; run the campaign again")
 
 
-def _run_dask(
-    spec_doc: dict[str, Any],
-    todo: list[tuple[str, int, int]],
-    workers: int | None,
-    scheduler: str | None,
-    store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
-) -> None:
+#: How long the dask executor waits for a named scheduler to answer before saying it did not.
+CONNECT_TIMEOUT_S = 30
+
+
+def _dask_client(workers: int | None, scheduler: str | None):  # type: ignore[no-untyped-def]
+    """``(client, cluster)``: a client of the scheduler at ``scheduler`` (or ``$DASK_SCHEDULER_ADDRESS``),
+    ``cluster`` ``None``; else of a :func:`local_cluster` of ``workers`` started here."""
     try:
-        from dask.distributed import Client, as_completed
+        from dask.distributed import Client
     except ImportError:
         raise MissingExtraError("the dask executor needs dask.distributed: pip install 'comcore[dask]'") from None
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
-    cluster = None
-    if address:
-        client = Client(address, timeout="30s")
-    else:
+    if not address:
         cluster = local_cluster(workers)
-        client = Client(cluster)
+        return Client(cluster), cluster
+    named_by = "--scheduler" if scheduler else "DASK_SCHEDULER_ADDRESS"
     try:
-        futures = {}
-        for c in todo:
-            fut = client.submit(
-                run_chunk, spec_doc, *c, pure=False, retries=3, key=f"comcore-{c[0]}-{c[1]}-{os.getpid()}"
-            )
-            futures[fut] = c
-        for fut in as_completed(list(futures)):
-            store_chunk(futures[fut], fut.result())
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        return Client(address, timeout=f"{CONNECT_TIMEOUT_S}s"), None
+    except ValueError as exc:  # (not an address dask reads)
+        raise InputError(named_by, None, f"not a Dask scheduler address: {exc}") from None
+    except OSError as exc:  # (nothing answered there in time)
+        raise InputError(named_by, None, f"no Dask scheduler answered at {address}: {exc}") from None
+
+
+def _close(client, cluster) -> None:  # type: ignore[no-untyped-def]
+    client.close()
+    if cluster is not None:
+        cluster.close()
+
+
+def _run_dask(
+    spec_doc: dict[str, Any],
+    todo: list[tuple[str, int, int]],
+    client,  # type: ignore[no-untyped-def]
+    store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
+) -> None:
+    """Each chunk a task of ``client``'s cluster, its rows stored as it comes back (the caller closes both)."""
+    from dask.distributed import as_completed
+
+    futures = {}
+    for c in todo:
+        fut = client.submit(run_chunk, spec_doc, *c, pure=False, retries=3, key=f"comcore-{c[0]}-{c[1]}-{os.getpid()}")
+        futures[fut] = c
+    for fut in as_completed(list(futures)):
+        store_chunk(futures[fut], fut.result())
 
 
 def local_cluster(workers: int | None):  # type: ignore[no-untyped-def]

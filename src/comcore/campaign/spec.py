@@ -34,7 +34,7 @@ from typing import Any
 
 from comcore.errors import InputError
 from comcore.io.documents import read_document
-from comcore.model.grid import MAX_SIDE
+from comcore.model.grid import MAX_SIDE, cell_size_problem
 from comcore.model.scenario import AtGoal, Scenario
 
 __all__ = ["Family", "CampaignSpec", "load_spec", "spec_from_mapping", "TRAFFIC", "STEPS"]
@@ -166,8 +166,9 @@ def _family(src: str, raw: Any, field: str) -> Family:
     width = _int(src, g.get("width"), f"{field}.grid.width", 3, MAX_SIDE)
     height = _int(src, g.get("height"), f"{field}.grid.height", 3, MAX_SIDE)
     size = g.get("cell_size", 10)
-    if isinstance(size, bool) or not isinstance(size, (int, float)) or size <= 0:
-        raise _fail(src, f"{field}.grid.cell_size", "must be a positive number of metres")
+    problem = cell_size_problem(size)
+    if problem is not None:
+        raise _fail(src, f"{field}.grid.cell_size", problem)
     v = f["vessels"]
     if isinstance(v, list) and len(v) == 2:
         lo = _int(src, v[0], f"{field}.vessels[0]", 1, 100_000)

@@ -19,7 +19,7 @@ import yaml
 from comcore.campaign.evaluate import COLUMNS
 from comcore.campaign.spec import CampaignSpec, spec_from_mapping
 from comcore.errors import InputError
-from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
 
 __all__ = ["ResultStore"]
 
@@ -45,7 +45,7 @@ class ResultStore:
                 raise InputError(str(self.root), "spec.yaml", "this folder holds another campaign's results")
         else:
             write_text_atomic(spec_file, text)
-        self.chunk_dir.mkdir(parents=True, exist_ok=True)
+        make_folder(self.chunk_dir)
 
     def chunk_path(self, family: str, start: int) -> Path:
         return self.chunk_dir / f"{family}--{start:09d}.parquet"

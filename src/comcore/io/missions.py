@@ -156,7 +156,7 @@ def _plan(vessel: str, wps: list[Waypoint], speed: float) -> str:
         "geoFence": {"circles": [], "polygons": [], "version": 2},
         "rallyPoints": {"points": [], "version": 2},
     }
-    return json.dumps(doc, indent=2) + "\n"
+    return json.dumps(doc, indent=2, allow_nan=False) + "\n"
 
 
 def _geojson(vessel: str, wps: list[Waypoint], speed: float) -> str:
@@ -175,7 +175,7 @@ def _geojson(vessel: str, wps: list[Waypoint], speed: float) -> str:
                 "geometry": {"type": "Point", "coordinates": [w.lon, w.lat]},
             }
         )
-    return json.dumps({"type": "FeatureCollection", "features": features}, indent=1) + "\n"
+    return json.dumps({"type": "FeatureCollection", "features": features}, indent=1, allow_nan=False) + "\n"
 
 
 def _csv(vessel: str, wps: list[Waypoint], speed: float) -> str:

@@ -25,7 +25,7 @@ from typing import Any
 from comcore.errors import ScenarioError
 from comcore.io.documents import read_document
 from comcore.model.geometry import Cell, Heading
-from comcore.model.grid import MAX_SIDE, Grid
+from comcore.model.grid import MAX_SIDE, Grid, cell_size_problem
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.vessel import DEFAULT_LENGTH_M, DEFAULT_SPEED_MPS, DEFAULT_TURN_RATE_DPS, Vessel
 
@@ -171,8 +171,9 @@ def _grid(ck: _Checker, raw: Any) -> Grid:
     width = ck.integer(g["width"], "grid.width", low=1, high=MAX_SIDE)
     height = ck.integer(g["height"], "grid.height", low=1, high=MAX_SIDE)
     size = g.get("cell_size", 10)
-    if isinstance(size, bool) or not isinstance(size, (int, float)) or not math.isfinite(size) or size <= 0:
-        raise ck.fail("grid.cell_size", f"must be a positive number of metres, not {size!r}")
+    problem = cell_size_problem(size)
+    if problem is not None:
+        raise ck.fail("grid.cell_size", problem)
     bare = Grid(width, height, float(size))
     raw_obstacles = g.get("obstacles", [])
     if not isinstance(raw_obstacles, list):

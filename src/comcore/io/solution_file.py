@@ -21,7 +21,7 @@ __all__ = ["write_solution", "solution_json", "read_solution", "read_solution_pa
 
 def solution_json(solution: Solution) -> str:
     """The solution file's text."""
-    return json.dumps(solution.to_dict(), indent=2) + "\n"
+    return json.dumps(solution.to_dict(), indent=2, allow_nan=False) + "\n"
 
 
 def write_solution(solution: Solution, path: str | Path) -> None:

@@ -2,15 +2,29 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from comcore.model.geometry import Cell
 
-__all__ = ["Grid", "MAX_SIDE"]
+__all__ = ["Grid", "MAX_SIDE", "cell_size_problem"]
 
 #: Largest grid side accepted, in cells. 4096 × 4096 cells of 10 m is a 41 km square,
 #: far beyond a harbour; the bound keeps per-cell tables (A*, plots) in memory.
 MAX_SIDE = 4096
+
+
+def cell_size_problem(size: object) -> str | None:
+    """Why ``size`` cannot be a cell's side in metres (it must be a positive, finite number), or
+    ``None``: the one rule every reader of a cell size (scenario files, campaign specs, the AIS
+    command) applies.
+
+    >>> cell_size_problem(10), cell_size_problem(float("inf"))
+    (None, 'must be a positive number of metres, not inf')
+    """
+    if isinstance(size, bool) or not isinstance(size, (int, float)) or not math.isfinite(size) or size <= 0:
+        return f"must be a positive number of metres, not {size!r}"
+    return None
 
 
 @dataclass(frozen=True)

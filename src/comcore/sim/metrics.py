@@ -30,7 +30,8 @@ def closest_approach(result: SimResult) -> dict[str, Any]:
 
 
 def summarise(result: SimResult) -> dict[str, Any]:
-    """The run summary (``comcore simulate --json`` prints it)."""
+    """The run summary (``comcore simulate --json`` prints it). The closest approach's fields are
+    ``None`` when no two vessels are ever at sea at one time."""
     L = result.scenario.grid.cell_size
     closest = closest_approach(result)
     vessels = {}
@@ -47,13 +48,16 @@ def summarise(result: SimResult) -> dict[str, Any]:
             "phase1_distance_m": round(planned_m, 2),
             "replans": len(result.plans[v.id]) - 1,  # the first plan is her phase-1 path (or the solution's)
         }
+    # No two vessels ever at sea at one time (a fleet of one, say): no closest approach, and null
+    # rather than an infinity, which JSON cannot carry.
+    apart = closest["t"] is None
     return {
         "scenario": result.scenario.name,
         "step_s": round(result.step_s, 3),
-        "min_separation_m": round(closest["separation_m"], 3),
+        "min_separation_m": None if apart else round(closest["separation_m"], 3),
         "min_separation_t": closest["t"],
         "min_separation_vessels": closest["vessels"],
-        "min_hull_clearance_m": round(closest["hull_clearance_m"], 3),
+        "min_hull_clearance_m": None if apart else round(closest["hull_clearance_m"], 3),
         "replans": len(result.events),
         "disagreements": sum(not e.agreed for e in result.events),
         "failed_replans": sum(e.status == "failed" for e in result.events),
