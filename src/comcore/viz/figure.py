@@ -171,6 +171,9 @@ def draw_water(ax: Axes, g: Grid) -> None:
     ax.set_xlabel("x east (m)")
     ax.set_ylabel("y north (m)")
     if g.width <= 64 and g.height <= 64:
+        # Every cell line, those under a labelled tick too (matplotlib drops a minor tick where a
+        # major one is: on the paper's 7 × 7 grid of 10 m cells, every one of them).
+        ax.xaxis.remove_overlapping_locs = ax.yaxis.remove_overlapping_locs = False
         ax.set_xticks([x * L for x in range(g.width + 1)], minor=True)
         ax.set_yticks([y * L for y in range(g.height + 1)], minor=True)
         ax.grid(which="minor", color="0.85", linewidth=0.6)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import math
+from bisect import bisect_left, bisect_right
 from collections import defaultdict
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -91,6 +92,11 @@ def save_animation(
 
     Vessel glyphs turned to their heading, trails, each vessel's current plan, and the
     latest replan (its group ringed, its encounters written) highlighted for a while.
+
+    The frame — the water, its cell lines and land, the axes and the layout — is drawn once and
+    kept as pixels, and each vessel's artists are made once; a frame restores those pixels and
+    draws only what moves on them (the figure rebuilt for every frame spent most of its time
+    making tick marks and laying the page out again).
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -105,9 +111,37 @@ def save_animation(
     times = [k * frame_dt for k in range(int(end / frame_dt) + 1)]
     colours = vessel_colours([v.id for v in sc.vessels])
     glyph_len = max(L * 0.45, max(v.length for v in sc.vessels))  # visible even when hulls are small
-    frames = []
+    leave = sc.at_goal.value == "leave"
     fig = Figure(figsize=(6.0, 6.0))
     canvas = FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    _background(ax, result)
+    title = ax.set_title(f"{sc.name}\nreplan", fontsize=8)  # (two lines: the layout keeps room for a replan's)
+    fig.tight_layout()
+    drawn = {}
+    for v in sc.vessels:
+        c = colours[v.id]
+        (plan_line,) = ax.plot([], [], ":", color=c, alpha=0.6, linewidth=1.0)
+        (trail_line,) = ax.plot([], [], "-", color=c, linewidth=2.0, alpha=0.8)
+        glyph = ax.add_patch(
+            Polygon([(0, 0)] * 3, closed=True, facecolor=c, edgecolor="black", linewidth=0.6, zorder=5)
+        )
+        ring = ax.add_patch(Circle((0, 0), 0.6 * L, fill=False, edgecolor="crimson", linewidth=1.2, zorder=4))
+        gx, gy = sc.grid.centre_m(v.goal)
+        (goal,) = ax.plot([gx], [gy], "+", color=c, markersize=10, markeredgewidth=2)
+        plans = result.plans[v.id]
+        drawn[v.id] = (plan_line, trail_line, glyph, ring, goal, [p[0] for p in tracks[v.id]], [t0 for t0, _ in plans])
+    # What moves is drawn over the still frame in the order the figure would draw it: by zorder,
+    # then as added (the plans, trails and goals, the north mark over them, then the rings, then the
+    # glyphs; the title last).
+    layered = [a for d in drawn.values() for a in d[:5]] + list(ax.texts)
+    moving = sorted(layered, key=lambda a: a.get_zorder()) + [title]
+    for artist in moving:
+        artist.set_animated(True)  # (left out of the still frame)
+    canvas.draw()
+    still = canvas.copy_from_bbox(fig.bbox)
+    centres: dict[int, tuple[list[float], list[float]]] = {}  # a plan's cell centres, by the plan's id
+    frames = []
     bar = None
     if progress:
         from rich.console import Console
@@ -118,47 +152,40 @@ def save_animation(
         task = bar.add_task(f"rendering {Path(path).name}", total=len(times))
     try:
         for t in times:
-            fig.clear()
-            ax = fig.add_subplot()
-            _background(ax, result)
             event = next((e for e in reversed(result.events) if e.t <= t < e.t + 8 * result.step_s), None)
             for v in sc.vessels:
-                c = colours[v.id]
-                pts = [p for p in tracks[v.id] if p[0] <= t]
-                if not pts:
+                plan_line, trail_line, glyph, ring, goal, stamps, plan_starts = drawn[v.id]
+                track = tracks[v.id]
+                n = bisect_right(stamps, t)  # her samples up to t
+                shown = n > 0 and not (leave and track[n - 1][0] < t - 1.0)  # (not yet out, or left the area)
+                for artist in (plan_line, trail_line, glyph, goal):
+                    artist.set_visible(shown)
+                ring.set_visible(shown and event is not None and v.id in event.vessels)
+                if not shown:
                     continue
-                if pts[-1][0] < t - 1.0 and sc.at_goal.value == "leave":
-                    continue  # she has left the area
-                plan = [p for t0, p in result.plans[v.id] if t0 <= t][-1]
-                xs, ys = _centres(plan, L)
-                ax.plot(xs, ys, ":", color=c, alpha=0.6, linewidth=1.0)
-                trail = [p for p in pts if p[0] >= t - 12 * result.step_s]
-                ax.plot([p[1] for p in trail], [p[2] for p in trail], "-", color=c, linewidth=2.0, alpha=0.8)
-                _, x, y, hd = pts[-1]
-                ax.add_patch(
-                    Polygon(
-                        _glyph(x, y, hd, glyph_len),
-                        closed=True,
-                        facecolor=c,
-                        edgecolor="black",
-                        linewidth=0.6,
-                        zorder=5,
-                    )
-                )
-                if event is not None and v.id in event.vessels:
-                    ax.add_patch(Circle((x, y), 0.6 * L, fill=False, edgecolor="crimson", linewidth=1.2, zorder=4))
-                gx, gy = sc.grid.centre_m(v.goal)
-                ax.plot(gx, gy, "+", color=c, markersize=10, markeredgewidth=2)
-            title = f"{sc.name}   t = {t:5.1f} s"
+                plan = result.plans[v.id][bisect_right(plan_starts, t) - 1][1]
+                if id(plan) not in centres:
+                    centres[id(plan)] = _centres(plan, L)
+                plan_line.set_data(*centres[id(plan)])
+                trail = track[bisect_left(stamps, t - 12 * result.step_s) : n]
+                trail_line.set_data([p[1] for p in trail], [p[2] for p in trail])
+                _, x, y, hd = track[n - 1]
+                glyph.set_xy(_glyph(x, y, hd, glyph_len))
+                ring.set_center((x, y))
+            text = f"{sc.name}   t = {t:5.1f} s"
             if event is not None:
                 what = "; ".join(event.encounters[:2]) or event.status
-                title += f"\nreplan at {event.t:.0f} s: {what}" + ("" if event.agreed else "  [DISAGREEMENT]")
-            ax.set_title(title, fontsize=8)
-            fig.tight_layout()
-            canvas.draw()
+                text += f"\nreplan at {event.t:.0f} s: {what}" + ("" if event.agreed else "  [DISAGREEMENT]")
+            title.set_text(text)
+            canvas.restore_region(still)
+            for artist in moving:
+                if artist.get_visible():
+                    ax.draw_artist(artist)
             rgba = canvas.buffer_rgba()
             img = Image.frombuffer("RGBA", canvas.get_width_height(), bytes(rgba), "raw", "RGBA", 0, 1)
-            frames.append(img.convert("RGB").quantize(colors=64, dither=Image.Dither.NONE))
+            frames.append(
+                img.convert("RGB").quantize(colors=64, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+            )
             if bar is not None:
                 bar.advance(task)
     finally:
