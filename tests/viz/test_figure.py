@@ -13,3 +13,30 @@ def test_every_cell_line_is_drawn_those_under_a_labelled_tick_too():
     assert list(ax.yaxis.get_minorticklocs()) == [10.0 * k for k in range(8)]
     assert ax.get_xlim() == (0.0, 70.0) and ax.get_ylim() == (0.0, 70.0)  # y grows north: north-up
     assert all(tick.gridline.get_visible() for tick in ax.xaxis.get_minor_ticks())
+
+
+def _inches(artist, fig):
+    box = artist.get_window_extent(fig.canvas.get_renderer())
+    return box.x0 / fig.dpi, box.x1 / fig.dpi, box.y0 / fig.dpi, box.y1 / fig.dpi
+
+
+def test_a_large_fleet_s_figure_keeps_its_plot_whole_and_its_list_beside_it():
+    from comcore.planning.solver import solve
+    from comcore.traffic import transit_scene
+    from comcore.viz.figure import plan_figure
+
+    scenario = transit_scene(1, width=128, height=128, vessels=50, land=0.1)
+    solution = solve(scenario)
+    assert len(solution.encounters) > 20
+    fig = plan_figure(scenario, solution)
+    fig.canvas.draw()
+    ax = fig.axes[0]
+    x0, x1, y0, y1 = _inches(ax, fig)
+    assert x1 - x0 >= 8.0 and y1 - y0 >= 8.0  # the plot is not squeezed by the list beside it
+    width, height = fig.get_size_inches()
+    listing = max(ax.texts, key=lambda t: t.get_text().count("\n"))
+    lx0, lx1, ly0, ly1 = _inches(listing, fig)
+    assert lx0 >= x1 and lx1 <= width and ly1 <= height  # beside the plot, on the page
+    for label in (ax.xaxis.label, ax.yaxis.label, ax.title):  # nothing cut off at the page's edges
+        a, b, c, d = _inches(label, fig)
+        assert 0 <= a and b <= width and 0 <= c and d <= height

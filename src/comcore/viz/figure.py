@@ -18,8 +18,9 @@ from comcore.model.solution import Solution
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
-__all__ = ["draw_plan", "draw_water", "save_plan_figure", "vessel_colours"]
+__all__ = ["draw_plan", "draw_water", "plan_figure", "save_plan_figure", "vessel_colours"]
 
 _PALETTE = (
     "tab:red",
@@ -60,6 +61,7 @@ def draw_plan(
     L = g.cell_size
     W, H = g.width * L, g.height * L
     draw_water(ax, g)
+    k = _mark_scale(ax, g)  # markers and lines as drawn on a small grid, smaller where cells are small
     ids = [v.id for v in scenario.vessels]
     colours = vessel_colours(ids)
     n = len(ids)
@@ -67,15 +69,15 @@ def draw_plan(
     if solution is not None and before:
         _draw_conflicts(ax, scenario, solution, L)
     elif solution is not None:
-        _draw_encounters(ax, solution, L)
+        _draw_encounters(ax, solution, L, beside=1.12 if scenario.origin is not None else 1.02)
     for v in scenario.vessels:
         c = colours[v.id]
         off = offsets[v.id]
         if solution is not None and before:
-            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=2.0, label=v.id)
+            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=2.0 * k, label=v.id)
         elif solution is not None:
-            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=1.2, alpha=0.55)
-            _line(ax, solution.paths[v.id], L, off, color=c, linestyle="-", linewidth=2.2, label=v.id)
+            _line(ax, solution.initial_paths[v.id], L, off, color=c, linestyle="--", linewidth=1.2 * k, alpha=0.55)
+            _line(ax, solution.paths[v.id], L, off, color=c, linestyle="-", linewidth=2.2 * k, label=v.id)
         if solution is not None and not before:
             held = sorted({solution.paths[v.id][t] for t in solution.speed_changes().get(v.id, ())})
             if held:  # where she slows down (holds a cell): a speed change
@@ -83,23 +85,23 @@ def draw_plan(
                     [(x + 0.5) * L + off for x, _ in held],
                     [(y + 0.5) * L + off for _, y in held],
                     "s",
-                    markersize=8,
+                    markersize=8 * k,
                     markerfacecolor="none",
                     markeredgecolor=c,
-                    markeredgewidth=1.5,
+                    markeredgewidth=1.5 * k,
                     zorder=6,
                 )
         sx, sy = g.centre_m(v.start)
         gx, gy = g.centre_m(v.goal)
-        ax.plot(sx, sy, "o", color=c, markersize=9, zorder=5, markeredgecolor="black", markeredgewidth=0.6)
-        ax.plot(gx, gy, "+", color=c, markersize=14, markeredgewidth=2.5, zorder=5)
+        ax.plot(sx, sy, "o", color=c, markersize=9 * k, zorder=5, markeredgecolor="black", markeredgewidth=0.6)
+        ax.plot(gx, gy, "+", color=c, markersize=14 * k, markeredgewidth=2.5 * k, zorder=5)
         if v.heading is not None:
             dx, dy = v.heading.delta
             ax.annotate(
                 "",
                 xy=(sx + 0.42 * L * dx, sy + 0.42 * L * dy),
                 xytext=(sx, sy),
-                arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.5},
+                arrowprops={"arrowstyle": "-|>", "color": c, "lw": 1.5 * k, "mutation_scale": 10 * k},
                 zorder=6,
             )
     if solution is not None and not before and solution.speed_changes():
@@ -189,7 +191,7 @@ def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **k
     ax.plot(xs, ys, zorder=3, solid_capstyle="round", **kw)
 
 
-def _draw_encounters(ax: Axes, solution: Solution, L: float) -> None:
+def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 1.02) -> None:
     from matplotlib.patches import Rectangle
 
     terse = len(solution.encounters) > 3  # many encounters: number the cells, list them beside the plot
@@ -226,12 +228,25 @@ def _draw_encounters(ax: Axes, solution: Solution, L: float) -> None:
             bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "alpha": 0.75, "linewidth": 0},
         )
     if terse:
-        listing = "\n".join(_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters, 1))
-        ax.text(1.02, 0.0, listing, transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5)
+        lines = [_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters, 1)]
+        room = max(5, int(ax.figure.get_size_inches()[1] * 72 / 7.2) - 6)  # lines of 5.5 pt type the page holds
+        if len(lines) > room:
+            lines = lines[: room - 1] + [f"… and {len(lines) - room + 1} more: the solution file lists them all"]
+        ax.text(beside, 0.0, "\n".join(lines), transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5)
     for u in solution.unresolved:
         x, y = u.conflict.cell
         ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="none", edgecolor="crimson", linewidth=2, zorder=7))
         ax.text((x + 0.5) * L, (y + 1.05) * L, "unresolved", ha="center", fontsize=6, color="crimson", zorder=7)
+
+
+def _mark_scale(ax: Axes, g: Grid) -> float:
+    """The scale of markers and line widths: 1 where a cell is drawn wide (the
+    paper's 7 × 7 grid: 16 points or more), less on a finer grid, down to 0.3, so that a vessel's mark and
+    track stay about a cell wide."""
+    w_in, h_in = ax.figure.get_size_inches()
+    box = ax.get_position()
+    cell_pt = 72 * min(box.width * w_in / g.width, box.height * h_in / g.height)
+    return min(1.0, max(0.3, cell_pt / 16))
 
 
 def _encounter_label(k: int, e: Any) -> str:
@@ -279,15 +294,37 @@ def save_plan_figure(
     before: bool = False,
 ) -> None:
     """Draw and write a PNG atomically (headless: no pyplot, no display needed)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    side = 5.0 + (1.6 if solution is not None and len(scenario.vessels) <= 12 else 0.0)
-    fig = Figure(figsize=(side, 5.4))
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    draw_plan(ax, scenario, solution, title=title, before=before)
-    fig.tight_layout()
+    fig = plan_figure(scenario, solution, title=title, before=before)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     write_bytes_atomic(path, buf.getvalue())
+
+
+def plan_figure(
+    scenario: Scenario, solution: Solution | None = None, *, title: str | None = None, before: bool = False
+) -> Figure:
+    """The figure :func:`save_plan_figure` writes (on an Agg canvas)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    g = scenario.grid
+    # The plot grows with the grid (5 in up to 32 cells a side, 9 in from 128), with margins for its
+    # labels (and the longitudes and latitudes of a geographic scene) and a column to its right for
+    # the legend (up to 12 vessels, at the top) and the list of encounters (more than 3, at the
+    # bottom), so that neither is taken out of the plot.
+    geo = scenario.origin is not None
+    plot_in = min(9.0, max(5.0, 5.0 + (max(g.width, g.height) - 32) / 24))
+    legend_in = 1.6 if solution is not None and len(scenario.vessels) <= 12 else 0.0
+    listing_in = 2.9 if solution is not None and not before and len(solution.encounters) > 3 else 0.0
+    left, bottom, top = 0.8, 0.6, 0.6 + (0.5 if geo else 0.0)
+    right = 0.25 + (0.8 if geo else 0.0) + max(legend_in, listing_in)
+    width_in, height_in = left + plot_in + right, bottom + plot_in + top
+    fig = Figure(figsize=(width_in, height_in))
+    FigureCanvasAgg(fig)
+    fig.subplots_adjust(
+        left=left / width_in, right=1 - right / width_in, bottom=bottom / height_in, top=1 - top / height_in
+    )
+    ax = fig.add_subplot()
+    ax.set_anchor("W")  # (a grid wider than high or higher than wide keeps to the left, by its labels)
+    draw_plan(ax, scenario, solution, title=title, before=before)
+    return fig
