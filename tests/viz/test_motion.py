@@ -39,3 +39,21 @@ def test_frames_follow_the_vessels_and_drop_one_that_has_left(tmp_path):
         assert _pixels(frame, RED) and _pixels(frame, BLUE)  # both drawn, plans and glyphs
     assert _pixels(first, RED) != _pixels(middle, RED)  # red has moved on
     assert _pixels(last, RED) and not _pixels(last, BLUE)  # blue has left the area (leave): not drawn
+
+
+def test_the_run_figure_of_a_lone_vessel_names_no_closest_approach_and_a_fine_grid_gets_small_marks(tmp_path):
+    from comcore.traffic import transit_scene
+    from comcore.viz.motion import run_figure
+
+    lone = tmp_path / "lone.yaml"
+    lone.write_text("grid: {width: 5, height: 5}\nvessels: [{id: a, start: [0, 2], goal: [4, 2], heading: E}]\n")
+    fig = run_figure(simulate(load_scenario(lone)))
+    assert "no two vessels at sea at one time" in fig.axes[0].get_title() and "inf" not in fig.axes[0].get_title()
+    small = run_figure(simulate(load_scenario(scenario_path("paper-head-on"))))
+    fine = run_figure(simulate(transit_scene(1, width=128, height=128, vessels=4)))
+
+    def start_size(f):
+        return max(line.get_markersize() for line in f.axes[0].lines if line.get_marker() == "o")
+
+    assert start_size(small) == 8 and start_size(fine) < 4  # about a cell wide, on 7 × 7 and on 128 × 128
+    assert fine.get_size_inches()[1] > small.get_size_inches()[1]  # and the plot grows with the grid

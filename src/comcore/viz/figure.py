@@ -61,7 +61,7 @@ def draw_plan(
     L = g.cell_size
     W, H = g.width * L, g.height * L
     draw_water(ax, g)
-    k = _mark_scale(ax, g)  # markers and lines as drawn on a small grid, smaller where cells are small
+    k = mark_scale(ax, g)  # markers and lines as drawn on a small grid, smaller where cells are small
     ids = [v.id for v in scenario.vessels]
     colours = vessel_colours(ids)
     n = len(ids)
@@ -239,7 +239,12 @@ def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 
         ax.text((x + 0.5) * L, (y + 1.05) * L, "unresolved", ha="center", fontsize=6, color="crimson", zorder=7)
 
 
-def _mark_scale(ax: Axes, g: Grid) -> float:
+def plot_inches(g: Grid) -> float:
+    """The side of a plot of grid ``g``, in inches: 5 up to 32 cells a side, growing to 9 at 128."""
+    return min(9.0, max(5.0, 5.0 + (max(g.width, g.height) - 32) / 24))
+
+
+def mark_scale(ax: Axes, g: Grid) -> float:
     """The scale of markers and line widths: 1 where a cell is drawn wide (the
     paper's 7 × 7 grid: 16 points or more), less on a finer grid, down to 0.3, so that a vessel's mark and
     track stay about a cell wide."""
@@ -308,12 +313,12 @@ def plan_figure(
     from matplotlib.figure import Figure
 
     g = scenario.grid
-    # The plot grows with the grid (5 in up to 32 cells a side, 9 in from 128), with margins for its
+    # The plot grows with the grid (plot_inches), with margins for its
     # labels (and the longitudes and latitudes of a geographic scene) and a column to its right for
     # the legend (up to 12 vessels, at the top) and the list of encounters (more than 3, at the
     # bottom), so that neither is taken out of the plot.
     geo = scenario.origin is not None
-    plot_in = min(9.0, max(5.0, 5.0 + (max(g.width, g.height) - 32) / 24))
+    plot_in = plot_inches(g)
     legend_in = 1.6 if solution is not None and len(scenario.vessels) <= 12 else 0.0
     listing_in = 2.9 if solution is not None and not before and len(solution.encounters) > 3 else 0.0
     left, bottom, top = 0.8, 0.6, 0.6 + (0.5 if geo else 0.0)

@@ -10,14 +10,15 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from comcore.io.atomic import write_bytes_atomic
-from comcore.viz.figure import draw_water, vessel_colours
+from comcore.viz.figure import draw_water, mark_scale, plot_inches, vessel_colours
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
     from comcore.sim.simulator import SimResult
 
-__all__ = ["save_run_figure", "save_animation"]
+__all__ = ["run_figure", "save_run_figure", "save_animation"]
 
 
 def _background(ax: Axes, result: SimResult) -> None:
@@ -37,43 +38,55 @@ def _centres(path: Any, L: float) -> tuple[list[float], list[float]]:
 
 def save_run_figure(path: str | Path, result: SimResult, *, dpi: int = 130) -> None:
     """Tracks flown (solid), phase-1 plans (dashed), starts ●, goals +, replans marked ×."""
+    fig = run_figure(result)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def run_figure(result: SimResult) -> Figure:
+    """The figure :func:`save_run_figure` writes (on an Agg canvas)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(6.6, 5.4))
+    grid = result.scenario.grid
+    side = plot_inches(grid)  # (the plot grows with the grid, as the plan figure's does)
+    fig = Figure(figsize=(side + (1.6 if len(result.scenario.vessels) <= 12 else 0.4), side + 0.4))
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     _background(ax, result)
-    L = result.scenario.grid.cell_size
+    k = mark_scale(ax, grid)
+    L = grid.cell_size
     colours = vessel_colours([v.id for v in result.scenario.vessels])
     tracks = _tracks(result)
     for v in result.scenario.vessels:
         c = colours[v.id]
         xs, ys = _centres(result.phase1[v.id], L)
-        ax.plot(xs, ys, "--", color=c, alpha=0.45, linewidth=1.1)
+        ax.plot(xs, ys, "--", color=c, alpha=0.45, linewidth=1.1 * k)
         tr = tracks[v.id]
-        ax.plot([p[1] for p in tr], [p[2] for p in tr], "-", color=c, linewidth=2.0, label=v.id)
+        ax.plot([p[1] for p in tr], [p[2] for p in tr], "-", color=c, linewidth=2.0 * k, label=v.id)
         for t0, _ in result.plans[v.id][1:]:
             p = min(tr, key=lambda q: abs(q[0] - t0))
-            ax.plot(p[1], p[2], "x", color=c, markersize=8, markeredgewidth=2)
-        sx, sy = result.scenario.grid.centre_m(v.start)
-        gx, gy = result.scenario.grid.centre_m(v.goal)
-        ax.plot(sx, sy, "o", color=c, markersize=8, markeredgecolor="black", markeredgewidth=0.6)
-        ax.plot(gx, gy, "+", color=c, markersize=13, markeredgewidth=2.5)
+            ax.plot(p[1], p[2], "x", color=c, markersize=8 * k, markeredgewidth=2 * k)
+        sx, sy = grid.centre_m(v.start)
+        gx, gy = grid.centre_m(v.goal)
+        ax.plot(sx, sy, "o", color=c, markersize=8 * k, markeredgecolor="black", markeredgewidth=0.6)
+        ax.plot(gx, gy, "+", color=c, markersize=13 * k, markeredgewidth=2.5 * k)
     from comcore.sim.metrics import closest_approach
 
     ca = closest_approach(result)
+    closest = (
+        f"closest approach {ca['separation_m']:.1f} m at t={ca['t']} s"
+        if ca["t"] is not None
+        else "no two vessels at sea at one time"
+    )
     ax.set_title(
-        f"{result.scenario.name}: simulated, {len(result.events)} replan(s)\n"
-        f"closest approach {ca['separation_m']:.1f} m at t={ca['t']} s (× = replan)",
-        fontsize=10,
+        f"{result.scenario.name}: simulated, {len(result.events)} replan(s)\n{closest} (× = replan)", fontsize=10
     )
     if len(result.scenario.vessels) <= 12:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    write_bytes_atomic(path, buf.getvalue())
+    return fig
 
 
 def _glyph(x: float, y: float, heading: float, length: float) -> list[tuple[float, float]]:
