@@ -357,6 +357,10 @@ def _ais(args: argparse.Namespace) -> int:
     if not args.encounters and not (math.isfinite(args.horizon) and args.horizon > 0):
         raise InputError("--horizon", None, f"must be a positive number of seconds, not {args.horizon:g}")
     reports, skipped = read_reports(args.files)
+    if not reports:
+        unread = ", ".join(f"{n} {what}" for what, n in sorted(skipped.items())) or "nothing"
+        print(f"comcore: no position report in {', '.join(args.files)} ({unread} skipped)", file=sys.stderr)
+        return EXIT_UNSOLVED
     if args.encounters:
         when, found = encounters(reports, at, dcpa_m=args.dcpa, tcpa_s=args.tcpa)
         print(f"{len(found)} encounter(s) with DCPA < {args.dcpa:g} m within {args.tcpa:g} s at {when}")

@@ -145,3 +145,16 @@ def test_cli_ais_bad_options(tmp_path, capsys, args):
     assert main(["ais", str(DMA), *args, "-o", str(tmp_path / "x.yaml")]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_cli_ais_with_no_position_report_says_so_and_writes_nothing(tmp_path, capsys):
+    f = tmp_path / "short.csv"
+    f.write_text("mmsi,lat,lon\n1,2\n")  # a row too short to read
+    for args in (
+        ["--encounters"],
+        ["--origin", "57,10", "--size", "5,5", "--cell", "10", "-o", str(tmp_path / "x.yaml")],
+    ):
+        assert main(["ais", str(f), *args]) == 1
+        err = capsys.readouterr().err.strip().splitlines()
+        assert err == [f"comcore: no position report in {f} (1 unreadable rows skipped)"]
+    assert not (tmp_path / "x.yaml").exists()
