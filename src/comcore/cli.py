@@ -371,8 +371,9 @@ def _ais(args: argparse.Namespace) -> int:
     width, height = _pair(args.size, "--size", int)
     if args.cell is None:
         raise InputError("--cell", None, "is required to make a scenario (or use --encounters)")
-    if cell_size_problem(args.cell) is not None:
-        raise InputError("--cell", None, str(cell_size_problem(args.cell)))
+    problem = cell_size_problem(args.cell)
+    if problem is not None:
+        raise InputError("--cell", None, problem)
     if not (-85 <= lat <= 85 and -180 <= lon <= 180):
         raise InputError("--origin", None, f"({lat}, {lon}) is not a usable position")
     if not (0 < width <= 4096 and 0 < height <= 4096):
