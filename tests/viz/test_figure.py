@@ -40,3 +40,24 @@ def test_a_large_fleet_s_figure_keeps_its_plot_whole_and_its_list_beside_it():
     for label in (ax.xaxis.label, ax.yaxis.label, ax.title):  # nothing cut off at the page's edges
         a, b, c, d = _inches(label, fig)
         assert 0 <= a and b <= width and 0 <= c and d <= height
+
+
+def test_a_long_list_of_encounters_stays_below_the_legend_and_on_the_page():
+    import dataclasses
+
+    from comcore.demo import scenario_path
+    from comcore.io.scenario_file import load_scenario
+    from comcore.planning.solver import solve
+    from comcore.viz.figure import plan_figure
+
+    scenario = load_scenario(scenario_path("paper-ten-vessels"))  # ten vessels: the legend is drawn
+    solution = solve(scenario)
+    many = dataclasses.replace(solution, encounters=solution.encounters * 9)  # 99 to list
+    fig = plan_figure(scenario, many)
+    fig.canvas.draw()
+    ax = fig.axes[0]
+    listing = max(ax.texts, key=lambda t: t.get_text().count("\n"))
+    assert "more: the solution file lists them all" in listing.get_text()
+    _, _, _, top = _inches(listing, fig)
+    _, _, legend_bottom, _ = _inches(ax.get_legend(), fig)
+    assert top <= legend_bottom and top <= fig.get_size_inches()[1]

@@ -69,7 +69,8 @@ def draw_plan(
     if solution is not None and before:
         _draw_conflicts(ax, scenario, solution, L)
     elif solution is not None:
-        _draw_encounters(ax, solution, L, beside=1.12 if scenario.origin is not None else 1.02)
+        legend_lines = n + 3 if n <= 12 else 0  # (the legend above the list, in the same column)
+        _draw_encounters(ax, solution, L, beside=1.12 if scenario.origin is not None else 1.02, above=legend_lines)
     for v in scenario.vessels:
         c = colours[v.id]
         off = offsets[v.id]
@@ -191,7 +192,9 @@ def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **k
     ax.plot(xs, ys, zorder=3, solid_capstyle="round", **kw)
 
 
-def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 1.02) -> None:
+def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 1.02, above: int = 0) -> None:
+    """The encounters' collision grids on the plot, and past 3 of them their list beside it (in
+    ``beside`` axes widths), below ``above`` lines' worth of legend and as long as the page holds."""
     from matplotlib.patches import Rectangle
 
     terse = len(solution.encounters) > 3  # many encounters: number the cells, list them beside the plot
@@ -229,14 +232,36 @@ def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 
         )
     if terse:
         lines = [_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters, 1)]
-        room = max(5, int(ax.figure.get_size_inches()[1] * 72 / 7.2) - 6)  # lines of 5.5 pt type the page holds
+        # Lines of 5.5 pt type the column holds (the legend's 8 pt lines above it counted 1.5 each).
+        room = max(5, int(ax.figure.get_size_inches()[1] * 72 / 7.2) - 6 - int(1.5 * above))
         if len(lines) > room:
             lines = lines[: room - 1] + [f"… and {len(lines) - room + 1} more: the solution file lists them all"]
-        ax.text(beside, 0.0, "\n".join(lines), transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5)
+        ax.text(beside, 0.0, "\n".join(lines), transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5, gid=_LIST)
     for u in solution.unresolved:
         x, y = u.conflict.cell
         ax.add_patch(Rectangle((x * L, y * L), L, L, facecolor="none", edgecolor="crimson", linewidth=2, zorder=7))
         ax.text((x + 0.5) * L, (y + 1.05) * L, "unresolved", ha="center", fontsize=6, color="crimson", zorder=7)
+
+
+_LIST = "encounter-list"  # (the gid of the list of encounters beside the plot)
+
+
+def _fit_list(fig: Figure, ax: Axes, total: int) -> None:
+    """Cut the list of encounters beside the plot (if there is one) to the lines that fit between
+    the bottom of the plot and the legend above it (or the top of the page), as drawn."""
+    listing = next((t for t in ax.texts if t.get_gid() == _LIST), None)
+    if listing is None:
+        return
+    renderer = fig.canvas.get_renderer()
+    legend = ax.get_legend()
+    ceiling = legend.get_window_extent(renderer).y0 if legend is not None else fig.bbox.y1
+    lines = listing.get_text().split("\n")
+    box = listing.get_window_extent(renderer)
+    fit = int((ceiling - 4 - box.y0) / (box.height / len(lines)))  # (4 px apart from the legend)
+    if fit >= len(lines):
+        return
+    shown = lines[: max(0, fit - 1)]
+    listing.set_text("\n".join([*shown, f"… and {total - len(shown)} more: the solution file lists them all"]))
 
 
 def plot_inches(g: Grid) -> float:
@@ -245,9 +270,9 @@ def plot_inches(g: Grid) -> float:
 
 
 def mark_scale(ax: Axes, g: Grid) -> float:
-    """The scale of markers and line widths: 1 where a cell is drawn wide (the
-    paper's 7 × 7 grid: 16 points or more), less on a finer grid, down to 0.3, so that a vessel's mark and
-    track stay about a cell wide."""
+    """The scale of markers and line widths: 1 where a cell is drawn 16 points wide or more (the
+    paper's 7 × 7 grid), less on a finer grid, down to 0.3, so that a vessel's mark and track stay
+    about a cell wide."""
     w_in, h_in = ax.figure.get_size_inches()
     box = ax.get_position()
     cell_pt = 72 * min(box.width * w_in / g.width, box.height * h_in / g.height)
@@ -332,4 +357,6 @@ def plan_figure(
     ax = fig.add_subplot()
     ax.set_anchor("W")  # (a grid wider than high or higher than wide keeps to the left, by its labels)
     draw_plan(ax, scenario, solution, title=title, before=before)
+    if solution is not None:
+        _fit_list(fig, ax, len(solution.encounters))
     return fig
