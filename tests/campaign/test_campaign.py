@@ -372,3 +372,17 @@ def test_the_local_dask_cluster_plans_phase_one_on_one_thread(monkeypatch):
     monkeypatch.delenv(THREADS_VARIABLE, raising=False)
     with local_cluster(1) as cluster, Client(cluster) as client:
         assert client.submit(_phase_one_threads, pure=False).result(timeout=60) == 1
+
+
+@pytest.mark.parametrize("counts", [[2, 3, 4], list(range(2, 51))])
+def test_the_time_plot_labels_counts_and_times_as_plain_numbers(counts):
+    from comcore.campaign.report import time_figure
+
+    rows = [{"vessels": n, "phase1_s": 0.0001 * n, "phase2_s": 0.00002 * n * n} for n in counts for _ in range(3)]
+    fig = time_figure(rows)
+    fig.canvas.draw()
+    ax = fig.axes[0]
+    xs = [t.get_text() for t in ax.get_xticklabels() if t.get_text()]
+    ys = [t.get_text() for t in ax.get_yticklabels() if t.get_text()]
+    assert xs and ys and all(s.replace(".", "", 1).isdigit() for s in xs + ys), (xs, ys)  # not 2×10⁰
+    assert ("2" in xs and "4" in xs) if len(counts) == 3 else {"2", "10", "50"} <= set(xs)

@@ -134,18 +134,41 @@ def _plots(root: Path, rows: list[dict[str, Any]]) -> None:
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     _save(fig, root / "solve-rate.png")
+    _save(time_figure(rows), root / "time.png")
+
+
+def time_figure(rows: list[dict[str, Any]]) -> Any:
+    """Median solve time against fleet size, log-log, labelled in plain numbers (vessels; ms)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    by_n: dict[int, list[dict[str, Any]]] = defaultdict(list)
+    for r in rows:
+        by_n[r["vessels"]].append(r)
+    ns = sorted(by_n)
     fig = Figure(figsize=(6, 4))
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     med = [median([(r["phase1_s"] or 0) + (r["phase2_s"] or 0) for r in by_n[n]]) for n in ns]
-    ax.plot(ns, [max(m, 1e-6) for m in med], "o-", label="median solve time")
+    ax.plot(ns, [1000 * max(m, 1e-6) for m in med], "o-", label="median solve time")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    plain = FuncFormatter(lambda v, _: f"{v:g}")  # (not 2×10⁰: the counts and times as numbers)
+    if len(ns) <= 10:
+        ax.set_xticks(ns, [str(n) for n in ns])
+    else:
+        ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(plain)
+    ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(plain)
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("vessels in the scene")
-    ax.set_ylabel("seconds")
+    ax.set_ylabel("median solve time (ms)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    _save(fig, root / "time.png")
+    return fig
 
 
 def _solve_rate(rs: list[dict[str, Any]]) -> tuple[float, float, float]:
