@@ -386,3 +386,17 @@ def test_the_time_plot_labels_counts_and_times_as_plain_numbers(counts):
     ys = [t.get_text() for t in ax.get_yticklabels() if t.get_text()]
     assert xs and ys and all(s.replace(".", "", 1).isdigit() for s in xs + ys), (xs, ys)  # not 2×10⁰
     assert ("2" in xs and "4" in xs) if len(counts) == 3 else {"2", "10", "50"} <= set(xs)
+
+
+def test_the_rate_plot_counts_vessels_in_whole_numbers():
+    from comcore.campaign.report import rate_figure
+
+    rows = [
+        {"vessels": n, "status": "solved", "cq_judged": 4, "cq_compliant": 4, "phase1_s": 0.0, "phase2_s": 0.0}
+        for n in (2, 3, 4)
+        for _ in range(5)
+    ]
+    fig = rate_figure(rows)
+    fig.canvas.draw()
+    ticks = [t for t in fig.axes[0].get_xticks() if 2 <= t <= 4]
+    assert ticks == [2, 3, 4]  # (not 2.25, 2.5, ...)

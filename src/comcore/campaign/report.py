@@ -106,13 +106,24 @@ def write_report(root: str | Path) -> Path:
 
 
 def _plots(root: Path, rows: list[dict[str, Any]]) -> None:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    _save(rate_figure(rows), root / "solve-rate.png")
+    _save(time_figure(rows), root / "time.png")
 
+
+def _by_fleet(rows: list[dict[str, Any]]) -> tuple[list[int], dict[int, list[dict[str, Any]]]]:
     by_n: dict[int, list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
         by_n[r["vessels"]].append(r)
-    ns = sorted(by_n)
+    return sorted(by_n), by_n
+
+
+def rate_figure(rows: list[dict[str, Any]]) -> Any:
+    """The solve rate and the close-quarters compliance against fleet size, with 95 % intervals."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.ticker import MaxNLocator
+
+    ns, by_n = _by_fleet(rows)
     fig = Figure(figsize=(6, 4))
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
@@ -128,13 +139,13 @@ def _plots(root: Path, rows: list[dict[str, Any]]) -> None:
                 capsize=3,
                 label=label,
             )
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # (fleet sizes: no 2.25 vessels)
     ax.set_xlabel("vessels in the scene")
     ax.set_ylabel("share (95 % interval)")
     ax.set_ylim(0, 1.05)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    _save(fig, root / "solve-rate.png")
-    _save(time_figure(rows), root / "time.png")
+    return fig
 
 
 def time_figure(rows: list[dict[str, Any]]) -> Any:
@@ -143,10 +154,7 @@ def time_figure(rows: list[dict[str, Any]]) -> Any:
     from matplotlib.figure import Figure
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
-    by_n: dict[int, list[dict[str, Any]]] = defaultdict(list)
-    for r in rows:
-        by_n[r["vessels"]].append(r)
-    ns = sorted(by_n)
+    ns, by_n = _by_fleet(rows)
     fig = Figure(figsize=(6, 4))
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
