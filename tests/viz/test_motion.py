@@ -57,3 +57,11 @@ def test_the_run_figure_of_a_lone_vessel_names_no_closest_approach_and_a_fine_gr
 
     assert start_size(small) == 8 and start_size(fine) < 4  # about a cell wide, on 7 × 7 and on 128 × 128
     assert fine.get_size_inches()[1] > small.get_size_inches()[1]  # and the plot grows with the grid
+
+
+def test_the_frames_are_as_large_as_asked(tmp_path):
+    result = simulate(load_scenario(scenario_path("paper-head-on")))
+    for dpi, side in ((100, 600), (50, 300)):
+        gif = tmp_path / f"run-{dpi}.gif"
+        save_animation(gif, result, max_frames=5, dpi=dpi, progress=False)
+        assert Image.open(gif).size == (side, side)

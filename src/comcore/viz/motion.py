@@ -99,9 +99,9 @@ def _glyph(x: float, y: float, heading: float, length: float) -> list[tuple[floa
 
 
 def save_animation(
-    path: str | Path, result: SimResult, *, fps: int = 8, max_frames: int = 240, dpi: int = 80, progress: bool = True
+    path: str | Path, result: SimResult, *, fps: int = 8, max_frames: int = 240, dpi: int = 100, progress: bool = True
 ) -> int:
-    """Write an animated GIF of the run; returns the number of frames.
+    """Write an animated GIF of the run; returns the number of frames (6 in square at ``dpi``: 600 pixels).
 
     Vessel glyphs turned to their heading, trails, each vessel's current plan, and the
     latest replan (its group ringed, its encounters written) highlighted for a while.
@@ -125,7 +125,9 @@ def save_animation(
     colours = vessel_colours([v.id for v in sc.vessels])
     glyph_len = max(L * 0.45, max(v.length for v in sc.vessels))  # visible even when hulls are small
     leave = sc.at_goal.value == "leave"
-    fig = Figure(figsize=(6.0, 6.0))
+    fig = Figure(
+        figsize=(6.0, 6.0), dpi=dpi
+    )  # (the dpi was taken and not used: the frames were 600 px whatever it said)
     canvas = FigureCanvasAgg(fig)
     ax = fig.add_subplot()
     _background(ax, result)
