@@ -120,7 +120,7 @@ def _tables(grid: Grid):  # type: ignore[no-untyped-def]
     """The compiled search's tables for ``grid`` (kept for the vessels after the first)."""
     from comcore.planning.astar_kernel import Tables
 
-    return Tables(grid.width, grid.height, grid.obstacles)
+    return Tables.of_grid(grid.width, grid.height, grid.obstacles)
 
 
 @lru_cache(maxsize=8)

@@ -28,12 +28,10 @@ _FREE = 4
 class Tables:
     """Per grid: land, and the cost, parent and stamp of every state (reused search after search)."""
 
-    def __init__(self, width: int, height: int, obstacles) -> None:  # type: ignore[no-untyped-def]
-        self.land = np.zeros(width * height, np.bool_)
-        for x, y in obstacles:
-            if 0 <= x < width and 0 <= y < height:
-                self.land[x + y * width] = True
-        states = 5 * width * height
+    def __init__(self, land) -> None:  # type: ignore[no-untyped-def]
+        """Search tables over ``land`` (a cell's flag at ``x + y · width``: kept, read only)."""
+        self.land = land
+        states = 5 * land.shape[0]
         self.g = np.zeros(states, np.int32)
         self.parent = np.full(states, -1, np.int32)
         self.stamp = np.zeros(states, np.int32)
@@ -45,16 +43,18 @@ class Tables:
         self.lock = threading.Lock()
 
     @classmethod
+    def of_grid(cls, width: int, height: int, obstacles) -> Tables:  # type: ignore[no-untyped-def]
+        """Tables for a ``width`` × ``height`` grid with land at ``obstacles``."""
+        land = np.zeros(width * height, np.bool_)
+        for x, y in obstacles:
+            if 0 <= x < width and 0 <= y < height:
+                land[x + y * width] = True
+        return cls(land)
+
+    @classmethod
     def beside(cls, other: Tables) -> Tables:
         """Tables of the same grid as ``other`` (its land shared, read only) for another thread."""
-        tables = cls.__new__(cls)
-        tables.land = other.land
-        tables.g = np.zeros_like(other.g)
-        tables.parent = np.full_like(other.parent, -1)
-        tables.stamp = np.zeros_like(other.stamp)
-        tables.marks = itertools.count(1)
-        tables.lock = threading.Lock()
-        return tables
+        return cls(other.land)
 
 
 # find_path's counters, kept in a small array across the runs of its loop (_run).
