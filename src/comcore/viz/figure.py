@@ -69,8 +69,7 @@ def draw_plan(
     if solution is not None and before:
         _draw_conflicts(ax, scenario, solution, L)
     elif solution is not None:
-        legend_lines = n + 3 if n <= 12 else 0  # (the legend above the list, in the same column)
-        _draw_encounters(ax, solution, L, beside=1.12 if scenario.origin is not None else 1.02, above=legend_lines)
+        _draw_encounters(ax, solution, L, beside=1.12 if scenario.origin is not None else 1.02)
     for v in scenario.vessels:
         c = colours[v.id]
         off = offsets[v.id]
@@ -192,9 +191,9 @@ def _line(ax: Axes, path: tuple[tuple[int, int], ...], L: float, off: float, **k
     ax.plot(xs, ys, zorder=3, solid_capstyle="round", **kw)
 
 
-def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 1.02, above: int = 0) -> None:
+def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 1.02) -> None:
     """The encounters' collision grids on the plot, and past 3 of them their list beside it (in
-    ``beside`` axes widths), below ``above`` lines' worth of legend and as long as the page holds."""
+    ``beside`` axes widths; cut to what fits by :func:`_fit_list` once the page is laid out)."""
     from matplotlib.patches import Rectangle
 
     terse = len(solution.encounters) > 3  # many encounters: number the cells, list them beside the plot
@@ -231,11 +230,10 @@ def _draw_encounters(ax: Axes, solution: Solution, L: float, *, beside: float = 
             bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "alpha": 0.75, "linewidth": 0},
         )
     if terse:
-        lines = [_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters, 1)]
-        # Lines of 5.5 pt type the column holds (the legend's 8 pt lines above it counted 1.5 each).
-        room = max(5, int(ax.figure.get_size_inches()[1] * 72 / 7.2) - 6 - int(1.5 * above))
-        if len(lines) > room:
-            lines = lines[: room - 1] + [f"… and {len(lines) - room + 1} more: the solution file lists them all"]
+        # (no more lines than the page could hold, a line at least its type's height: what _fit_list
+        # measures stays short for a crowd's thousand encounters)
+        most = int(ax.figure.get_size_inches()[1] * 72 / 5.5)
+        lines = [_encounter_label(k, e).replace("\n", " ") for k, e in enumerate(solution.encounters[:most], 1)]
         ax.text(beside, 0.0, "\n".join(lines), transform=ax.transAxes, ha="left", va="bottom", fontsize=5.5, gid=_LIST)
     for u in solution.unresolved:
         x, y = u.conflict.cell
@@ -258,9 +256,9 @@ def _fit_list(fig: Figure, ax: Axes, total: int) -> None:
     lines = listing.get_text().split("\n")
     box = listing.get_window_extent(renderer)
     fit = int((ceiling - 4 - box.y0) / (box.height / len(lines)))  # (4 px apart from the legend)
-    if fit >= len(lines):
+    if fit >= len(lines) == total:
         return
-    shown = lines[: max(0, fit - 1)]
+    shown = lines[: max(0, min(fit, len(lines)) - 1)]
     listing.set_text("\n".join([*shown, f"… and {total - len(shown)} more: the solution file lists them all"]))
 
 
