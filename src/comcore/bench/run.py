@@ -433,6 +433,7 @@ def _memory_target(ours: list[dict[str, Any]]) -> tuple[str, str, str] | None:
     transit and random-traffic instances: the KB per path cell, and the slope of log peak on log
     cells over the instances of :data:`MEMORY_FROM_CELLS` cells or more."""
     import math
+    from statistics import linear_regression
 
     measured = [
         (r["path_cells"], r["peak_mb"])
@@ -442,17 +443,15 @@ def _memory_target(ours: list[dict[str, Any]]) -> tuple[str, str, str] | None:
     if not measured:
         return None
     per_cell = [mb * 1024 / cells for cells, mb in measured]
-    large = [(math.log(cells), math.log(mb)) for cells, mb in measured if cells >= MEMORY_FROM_CELLS]
+    large = [(cells, mb) for cells, mb in measured if cells >= MEMORY_FROM_CELLS]
     unmeasured = [r for r in ours if r["suite"] in ("scaling", "open") and not r.get("peak_mb")]
     said = f"{min(per_cell):.1f}–{max(per_cell):.1f} KB per path cell over {len(measured)} instances"
     if unmeasured:
         said += f" ({len(unmeasured)} not traced: unsolved, or over {TRACED_UNDER_S:g} s)"
-    if len(large) < 3 or max(x for x, _ in large) - min(x for x, _ in large) < math.log(4):
+    if len(large) < 3 or max(c for c, _ in large) < 4 * min(c for c, _ in large):
         return ("memory linear in the total length of the paths", said, "not measured (too few large instances)")
-    mx = sum(x for x, _ in large) / len(large)
-    my = sum(y for _, y in large) / len(large)
-    slope = sum((x - mx) * (y - my) for x, y in large) / sum((x - mx) ** 2 for x, _ in large)
-    big = [mb * 1024 / cells for cells, mb in measured if cells >= MEMORY_FROM_CELLS]
+    slope = linear_regression([math.log(c) for c, _ in large], [math.log(mb) for _, mb in large]).slope
+    big = [mb * 1024 / cells for cells, mb in large]
     said += (
         f"; {min(big):.2f}–{max(big):.2f} KB over the {len(large)} instances of {MEMORY_FROM_CELLS:,} path cells"
         f" or more, peak ∝ cells^{slope:.2f}"
