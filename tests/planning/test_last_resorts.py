@@ -78,7 +78,7 @@ def test_every_answer_given_again_is_what_a_fresh_search_finds(crowded, monkeypa
     assert sum(m.hits for m in crowded) == len(checked)
 
 
-@pytest.mark.parametrize("max_expansions", [None, 3000])
+@pytest.mark.parametrize("max_expansions", [None, 10_000])
 def test_a_solve_is_the_same_whether_its_last_resorts_are_kept_or_searched_again(crowded, monkeypatch, max_expansions):
     kept = [_fingerprint(solve(s, max_expansions=max_expansions)) for s in SCENES]
     assert sum(m.hits for m in crowded) > 0

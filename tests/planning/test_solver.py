@@ -210,14 +210,14 @@ def test_fallbacks_run_only_when_no_vessel_of_the_problem_keeps_the_rules(monkey
     problems: list[list[tuple[bool, bool]]] = []  # per replanned problem: (compliant asked, plan found)
     real_replan, real_one = repair._replan, repair._replan_one
 
-    def replan(*args, compliant):
-        found = real_replan(*args, compliant=compliant)
+    def replan(*args, compliant, **kw):
+        found = real_replan(*args, compliant=compliant, **kw)
         problems[-1].append((compliant, found is not None))
         return found
 
-    def replan_one(*args):
+    def replan_one(*args, **kw):
         problems.append([])
-        return real_one(*args)
+        return real_one(*args, **kw)
 
     monkeypatch.setattr(repair, "_replan", replan)
     monkeypatch.setattr(repair, "_replan_one", replan_one)

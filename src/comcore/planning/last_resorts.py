@@ -1,12 +1,14 @@
 """Last-resort searches remembered while the fleet they read stays as it was.
 
-When neither a compliant nor a soft plan is found for a vessel, the solution list falls back
-on the shortest safe plan from her start with the rules left out (:func:`.repair._replan`).
-In a crowd that search is most of the solve — transit 500 on 128 × 128 without land: 260 of
-them, 63 of its 74 s — and a fifth of them (54, with 31 % of their expansions) are asked
+When neither a compliant nor a soft plan is found for a vessel once the fleet has been planned
+afresh, the solution list falls back on the shortest safe plan from her start with the rules
+left out (:func:`.repair._replan`). Until session 23 a crowd took that search before planning
+the fleet afresh, and it was most of the solve — transit 500 on 128 × 128 without land: 260 of
+them, 63 of its 74 s — and a fifth of them (54, with 31 % of their expansions) were asked
 again, the same vessel after one other vessel's change, with the same answer: in the
 non-compliant round both vessels of an encounter are searched and one plan is taken, and the
-other vessel meets the next problem with the fleet around her as it was.
+other vessel meets the next problem with the fleet around her as it was. Now a crowd makes
+few (transit 500 on 128 × 128: none; with 10 % land: 4), but they are repeated the same way.
 
 A search reads the fleet only about the moves out of the states it expands: whether the cell
 at the next step is taken, whether a move would swap cells with another vessel; and the step

@@ -15,14 +15,30 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    rules, the safe plan with fewest breaches is taken and its breaches are reported
    as Rule 2(b) departures. The replanned vessel is then *certified*.
 3. **Prioritised planning** of the whole fleet with the same planner, restarting
-   with a failed vessel promoted to first, at most once per vessel.
+   with a failed vessel promoted to first, at most once per vessel — as soon as a
+   problem has no vessel with a compliant or a soft plan within the budgets
+   (:data:`STRICT_BUDGET`, :data:`SOFT_BUDGET`). That is a crowd past mending vessel
+   by vessel: before session 23 such a vessel took the last resort (the shortest
+   safe plan from her start, the rules left out of the search), and a crowd took
+   hundreds of them, most of its time, for hundreds of departures — transit 1000
+   from the borders of 256 × 256: 1 863 departures and 38 028 steps added in 51 s,
+   where the fleet planned afresh has 11 departures and 7 018 steps added, found in
+   half a second. The fleet plan is safe; the solution list then goes on from it
+   with every vessel uncertified (a new watch), so its breaches are mended like any
+   problem (transit 1000: 3 departures left), now with the last resorts. If no
+   vessel order gives every vessel a plan, the problem goes back to step 2 with the
+   last resorts. Past the fleet plan, a breach that no plan of either vessel mends
+   leaves both as they are (certified, the breach reported), as long as the plan is
+   safe.
 
 Termination: step 1 runs at most ``max_iterations`` times. A certified vessel's
 plan never changes again (until step 3), and two certified vessels never have a
 problem (the later one was planned around the earlier), so every problem involves
 an uncertified vessel and every successful step 2 certifies one: at most one per
-vessel. Step 3 runs at most once, with at most ``n`` restarts of ``n`` bounded
-searches. The whole loop is therefore bounded by ``max_iterations + n + 1`` nodes.
+vessel. Step 3 runs at most once, with at most ``n + 1`` orders of ``n`` bounded
+searches, and after it every vessel is certified at most once more (by step 2, or
+with a breach kept). The whole loop is therefore bounded by
+``max_iterations + 2n + 2`` nodes.
 """
 
 from __future__ import annotations
@@ -184,7 +200,9 @@ def repair(
             splices_used += 1  # the manoeuvre is already applied
             _record(nodes, encounters, problem, local.encounter, local.splices)
             continue
-        replanned = _replan_one(scenario, vessels, paths, problem, certified, index, work)
+        # Last resorts only once the fleet has been planned afresh (below): where a vessel has
+        # neither a compliant nor a soft plan, the crowd is past mending vessel by vessel.
+        replanned = _replan_one(scenario, vessels, paths, problem, certified, index, work, last_resort=prioritised_done)
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
@@ -195,20 +213,29 @@ def repair(
         if work.out:
             return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
         if prioritised_done:
+            if problem.conflict is None and earliest_conflict(paths, scenario.at_goal) is None:
+                certified.update(problem.vessels)  # a safe plan whose breach no search avoids: reported
+                continue
             return _give_up(
                 scenario, paths, nodes, encounters, problem, "no safe plan found after prioritised planning"
             )
         prioritised_done = True
         whole = _prioritised(scenario, vessels, work)
         if whole is None:
-            reason = _spent(work) if work.out else "no vessel order gives every vessel a safe plan"
-            return _give_up(scenario, paths, nodes, encounters, problem, reason)
+            if work.out:
+                return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
+            continue  # the same problem again, now with the last resorts
         situation = _situation(index.tracks, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
-        _apply(splices, paths, index, watch)
+        for s in splices:
+            _enter({s.vessel: _spliced(paths[s.vessel], s)}, {}, paths, index, None)
         _record(nodes, encounters, problem, encounter, splices)
-        certified = set(vessels)
+        # The fresh plan is safe; its breaches are then mended like any (a new watch: the old one
+        # dropped the pairs of certified vessels for good), each vessel certified once more at most.
+        watch = ProblemWatch(index)
+        certified = set()
+        bound += len(vessels)  # (each vessel certified once more at most: see the module docstring)
     else:
         problem = watch.earliest(certified)
         if problem is not None:
@@ -255,14 +282,18 @@ def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # t
         _enter({s.vessel: _spliced(paths[s.vessel], s)}, {}, paths, index, watch)
 
 
-def _enter(new: Mapping[str, Path], tracks: Mapping[str, Track], paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
-    """The plans ``new`` entered in ``paths``, the index and the watch, vessel by vessel, with their
-    ``tracks`` where a trial made them already (as the index makes them: not worked out again)."""
+def _enter(
+    new: Mapping[str, Path], tracks: Mapping[str, Track], paths, index: FleetIndex, watch: ProblemWatch | None
+) -> None:  # type: ignore[no-untyped-def]
+    """The plans ``new`` entered in ``paths``, the index and the watch (``None``: a new watch will
+    be made), vessel by vessel, with their ``tracks`` where a trial made them already (as the
+    index makes them: not worked out again)."""
     for vid, path in new.items():
         old = index.tracks[vid]
         paths[vid] = path
         index.set(vid, path, tracks.get(vid))
-        watch.update(vid, old)
+        if watch is not None:
+            watch.update(vid, old)
         if old.path is not path:
             path_arrays.forget(old.path)  # (its note would keep it alive to the end of the solve)
 
@@ -337,7 +368,7 @@ def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> 
 
 
 def _replan_one(
-    scenario, vessels, paths, problem: Problem, certified, index, work
+    scenario, vessels, paths, problem: Problem, certified, index, work, *, last_resort: bool
 ) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
     situation = _situation(index.tracks, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
@@ -349,7 +380,9 @@ def _replan_one(
         for vid in candidates:
             if best is not None and best[0] <= (0, _fewest_cells(vessels[vid])):
                 continue  # she cannot beat the plan in hand (no plan of hers is shorter): not searched
-            found = _replan(scenario, vessels[vid], paths, entry, index, work, compliant=compliant)
+            found = _replan(
+                scenario, vessels[vid], paths, entry, index, work, compliant=compliant, last_resort=last_resort
+            )
             if found is None:
                 continue
             new_path, breaches = found
@@ -383,6 +416,7 @@ def _replan(
     work: Work,
     *,
     compliant: bool,
+    last_resort: bool = True,
 ) -> tuple[Path, int] | None:
     """A new plan for ``vessel``: with ``compliant``, one that keeps every rule, from a few steps
     before the encounter (later starts first); without, the safe plan with the fewest breaches.
@@ -401,7 +435,7 @@ def _replan(
     """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     if not compliant:
-        return _fewest_breaches(planner, vessel, work)
+        return _fewest_breaches(planner, vessel, work, last_resort=last_resort)
     own = paths[vessel.id]
     starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
     for t_from in starts:
@@ -414,11 +448,13 @@ def _replan(
     return None
 
 
-def _fewest_breaches(planner: SpaceTimePlanner, vessel: Vessel, work: Work) -> tuple[Path, int] | None:
-    """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else the
-    shortest safe plan (the rules left out of the search, its breaches counted)."""
+def _fewest_breaches(
+    planner: SpaceTimePlanner, vessel: Vessel, work: Work, *, last_resort: bool = True
+) -> tuple[Path, int] | None:
+    """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else (with
+    ``last_resort``) the shortest safe plan (the rules left out of the search, its breaches counted)."""
     found = work.search(planner, vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
-    return found or work.last_resort(planner, vessel)
+    return found or (work.last_resort(planner, vessel) if last_resort else None)
 
 
 def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work | None = None) -> dict[str, Path] | None:

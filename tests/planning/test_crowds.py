@@ -1,0 +1,135 @@
+"""A crowd past mending vessel by vessel is planned afresh (repair's prioritised planning) before
+any last resort is searched, and its fleet plan's breaches are then mended like any.
+
+The searches' budgets are cut (``repair.STRICT_BUDGET`` and ``SOFT_BUDGET``) so that small
+scenes reach the point where a vessel has neither a compliant nor a soft plan.
+"""
+
+import pytest
+
+from comcore.planning import repair
+from comcore.planning.close_quarters import judge_plan
+from comcore.planning.conflicts import iter_conflicts
+from comcore.planning.solver import solve
+from comcore.planning.validate import validate_plan
+from comcore.traffic import transit_scene
+
+SCENES = [transit_scene(s, width=24, height=24, vessels=50) for s in range(3)]
+
+
+@pytest.fixture
+def small_budgets(monkeypatch):
+    monkeypatch.setattr(repair, "STRICT_BUDGET", 200)
+    monkeypatch.setattr(repair, "SOFT_BUDGET", 200)
+
+
+@pytest.fixture
+def calls(monkeypatch):
+    """The solution list's fleet plans and last resorts, in the order they were asked for."""
+    made: list[str] = []
+    prioritised, last_resort = repair._prioritised, repair.Work.last_resort
+
+    def planned_afresh(*args, **kwargs):
+        made.append("prioritised")
+        return prioritised(*args, **kwargs)
+
+    def searched(self, planner, vessel):
+        made.append("last resort")
+        return last_resort(self, planner, vessel)
+
+    monkeypatch.setattr(repair, "_prioritised", planned_afresh)
+    monkeypatch.setattr(repair.Work, "last_resort", searched)
+    return made
+
+
+def _check(sc, sol):
+    """Solved, valid and safe, and every breach left reported as a departure."""
+    assert sol.solved, sol.unresolved
+    assert validate_plan(sc, sol.paths, holds_allowed=True) == []
+    assert not list(iter_conflicts(sol.paths, sc.at_goal))
+    breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
+    assert len(sol.departures) == len(breached)
+
+
+@pytest.mark.parametrize("sc", SCENES, ids=lambda s: s.name)
+def test_the_fleet_is_planned_afresh_before_any_last_resort(small_budgets, calls, sc):
+    sol = solve(sc)
+    _check(sc, sol)
+    assert calls and calls[0] == "prioritised"  # (its own vessels may take last resorts after)
+    # the fleet plan is one node, every vessel it changed spliced whole
+    fleet = [n for n in sol.nodes if len(n.splices) > 1 and n.encounter and n.encounter.manoeuvre == "replan"]
+    assert len(fleet) == 1
+    assert all(s.start == 0 for s in fleet[0].splices)
+
+
+def test_the_fleet_plans_breaches_are_then_mended(small_budgets, calls):
+    """After the fleet plan the solution list goes on: its breaches are problems again, so some are
+    replanned — and the plan ends with fewer breaches than the fleet plan had."""
+    mended = 0
+    for sc in SCENES:
+        sol = solve(sc)
+        _check(sc, sol)
+        at = next(i for i, n in enumerate(sol.nodes) if len(n.splices) > 1)
+        mended += sum(1 for n in sol.nodes[at + 1 :] if n.splices)
+        afresh = repair._prioritised(sc, {v.id: v for v in sc.vessels})
+        before = [e for e in judge_plan(sc, afresh) if e.judged and not e.compliant]
+        assert len(sol.departures) <= len(before)
+    assert mended > 0
+
+
+def test_a_fleet_plan_not_found_sends_the_problem_back_to_the_last_resorts(small_budgets, calls, monkeypatch):
+    monkeypatch.setattr(repair, "_prioritised", lambda *a, **kw: calls.append("prioritised") or None)
+    for sc in SCENES:
+        calls.clear()
+        sol = solve(sc)
+        _check(sc, sol)
+        assert calls[0] == "prioritised" and calls.count("prioritised") == 1 and "last resort" in calls
+        assert any(e.manoeuvre == "rule-2b-departure" for e in sol.encounters)
+
+
+def test_a_breach_no_replan_mends_after_the_fleet_plan_is_reported_not_unresolved(small_budgets, monkeypatch):
+    """Past the fleet plan, a breach whose vessels have no plan at all (here: no replan ever succeeds
+    once last resorts are allowed) leaves the fleet plan as it is, safe, with the breach reported."""
+    real = repair._replan_one
+
+    def replan_one(*args, last_resort, **kw):
+        return None if last_resort else real(*args, last_resort=last_resort, **kw)
+
+    monkeypatch.setattr(repair, "_replan_one", replan_one)
+    reported = 0
+    for sc in SCENES:
+        sol = solve(sc)
+        _check(sc, sol)
+        assert sol.paths == repair._prioritised(sc, {v.id: v for v in sc.vessels})
+        reported += len(sol.departures)
+    assert reported > 0
+
+
+_FINGERPRINT = """
+import hashlib
+from comcore.planning import repair
+from comcore.planning.solver import solve
+from comcore.traffic import transit_scene
+repair.STRICT_BUDGET = repair.SOFT_BUDGET = 200
+sol = solve(transit_scene(0, width=24, height=24, vessels=50))
+assert any(len(n.splices) > 1 for n in sol.nodes)  # (planned afresh)
+print(hashlib.sha1(repr((sorted(sol.paths.items()), sol.encounters, sol.departures)).encode()).hexdigest())
+"""
+
+
+def test_a_crowd_planned_afresh_gives_the_same_plan_whatever_the_hash_seed():
+    import os
+    import subprocess
+    import sys
+
+    outs = {
+        subprocess.run(
+            [sys.executable, "-c", _FINGERPRINT],
+            check=True,
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONHASHSEED": seed},
+        ).stdout
+        for seed in ("0", "1", "12345")
+    }
+    assert len(outs) == 1
