@@ -408,11 +408,14 @@ def _ais(args: argparse.Namespace) -> int:
 
 
 def _export(args: argparse.Namespace) -> int:
-    from comcore.io.missions import export_missions
+    from comcore.io.missions import MANIFEST, export_missions
 
     solution = read_solution(args.solution)
-    written = export_missions(solution, args.out, args.format, every_cell=args.every_cell)
-    print(f"wrote {len(written)} {args.format} file(s) to {Path(args.out)}/")
+    done = export_missions(solution, args.out, args.format, every_cell=args.every_cell)
+    print(f"wrote {len(done.written)} {args.format} file(s) and {MANIFEST} to {Path(args.out)}/")
+    if done.removed:
+        names = ", ".join(p.name for p in done.removed)
+        print(f"removed {len(done.removed)} file(s) of the earlier export, for vessels not in this plan: {names}")
     return EXIT_OK
 
 

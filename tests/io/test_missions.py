@@ -103,3 +103,85 @@ def test_export_needs_a_geographic_solution(tmp_path, capsys):
     assert main(["export", str(tmp_path / "plain.json"), "--format", "csv", "-o", str(tmp_path / "o")]) == 2
     assert "not a geographic solution" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def _geo_solution(tmp_path, ids, name="fleet"):
+    """A geographic solution of vessels ``ids``, each crossing a 9 × 9 lake on a row of her own."""
+    doc = {
+        "name": name,
+        "origin": {"lat": 23.25, "lon": 77.38},
+        "grid": {"width": 9, "height": 9},
+        "vessels": [{"id": v, "start": [0, 2 * k], "goal": [8, 2 * k], "heading": "E"} for k, v in enumerate(ids)],
+    }
+    p = tmp_path / f"{name}.json"
+    p.write_text(json.dumps(doc))
+    out = tmp_path / f"{name}-solution.json"
+    write_solution(solve(load_scenario(p)), out)
+    return out
+
+
+def _manifest(folder):
+    return json.loads((folder / "missions.json").read_text())
+
+
+def test_exporting_again_removes_the_missions_of_vessels_no_longer_in_the_plan(tmp_path, capsys):
+    out = tmp_path / "missions"
+    first = _geo_solution(tmp_path, ["alpha", "bravo", "charlie"], "first")
+    assert main(["export", str(first), "--format", "qgc-plan", "-o", str(out)]) == 0
+    assert main(["export", str(first), "--format", "csv", "-o", str(out)]) == 0
+    (out / "notes.txt").write_text("mine")
+    capsys.readouterr()
+    second = _geo_solution(tmp_path, ["alpha", "delta"], "second")
+    assert main(["export", str(second), "--format", "qgc-plan", "-o", str(out)]) == 0
+    said = capsys.readouterr().out
+    assert "removed 2 file(s)" in said and "bravo.plan, charlie.plan" in said
+    plans = sorted(p.name for p in out.glob("*.plan"))
+    assert plans == ["alpha.plan", "delta.plan"]  # no stale mission for an autopilot to fly
+    # the other format's files, and what comcore did not write, are left
+    assert sorted(p.name for p in out.glob("*.csv")) == ["alpha.csv", "bravo.csv", "charlie.csv"]
+    assert (out / "notes.txt").read_text() == "mine"
+    m = _manifest(out)
+    assert m["formats"]["qgc-plan"] == {"scenario": "second", "files": {"alpha": "alpha.plan", "delta": "delta.plan"}}
+    assert m["formats"]["csv"]["scenario"] == "first"
+
+
+def test_ids_that_would_share_a_file_name_get_files_of_their_own(tmp_path):
+    """``boat 1``, ``boat_1`` and ``Boat_1`` all make ``boat_1`` (letter case aside, as on the
+    case-blind disks of many ground stations): each gets her own file, the manifest says whose."""
+    from pymavlink import mavwp
+
+    ids = ["boat 1", "boat_1", "Boat_1"]
+    solution = _geo_solution(tmp_path, ids)
+    out = tmp_path / "wpl"
+    assert main(["export", str(solution), "--format", "qgc-wpl", "-o", str(out)]) == 0
+    files = _manifest(out)["formats"]["qgc-wpl"]["files"]
+    assert files == {"Boat_1": "Boat_1.waypoints", "boat 1": "boat_1-2.waypoints", "boat_1": "boat_1-3.waypoints"}
+    assert len({f.casefold() for f in files.values()}) == 3
+    sol = read_solution(solution)
+    for vessel, name in files.items():
+        loader = mavwp.MAVWPLoader()
+        loader.load(str(out / name))
+        want = expected(sol, vessel)
+        got = [c for k in range(2, loader.count()) for c in (loader.wp(k).x, loader.wp(k).y)]
+        assert got == pytest.approx([c for w in want for c in (w.lat, w.lon)], abs=1e-8)  # her own mission
+
+
+@pytest.mark.parametrize(
+    "manifest, field",
+    [
+        ("{not json", None),
+        ('{"formats": {}}', "formats"),
+        ('{"comcore_missions": 1, "formats": {"csv": {"files": {"a": "../../elsewhere.csv"}}}}', "formats.csv.files"),
+    ],
+)
+def test_a_manifest_that_is_not_comcores_stops_the_export_before_anything_is_written(tmp_path, capsys, manifest, field):
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "missions.json").write_text(manifest)
+    (tmp_path / "elsewhere.csv").write_text("keep")
+    solution = _geo_solution(tmp_path, ["alpha"])
+    assert main(["export", str(solution), "--format", "csv", "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "missions.json" in err[0] and (field is None or field in err[0])
+    assert sorted(p.name for p in out.iterdir()) == ["missions.json"]
+    assert (tmp_path / "elsewhere.csv").read_text() == "keep"

@@ -14,6 +14,18 @@ there.
 - **GeoJSON**: a Feature with the vessel's LineString (``[lon, lat]``, as GeoJSON wants)
   and waypoint Points with their step and hold time.
 - **CSV**: ``seq, step, lat, lon, hold_s``.
+
+**The folder's manifest**, ``missions.json``, says which file is whose, format by format:
+``{"comcore_missions": 1, "formats": {FORMAT: {"scenario": NAME, "files": {VESSEL: FILE}}}}``.
+A file is named after her id with every character but letters, digits, ``_``, ``.`` and ``-``
+made ``_``; two ids that would share a name — ``boat 1`` and ``boat_1``, or ``Red`` and ``red``,
+one file on the case-blind disks of many ground stations — are told apart by ``-2``, ``-3``
+… in the order of their ids (the first keeps the plain name), so only the manifest maps such a
+vessel to her file. Exported again into the same folder in the same format, the files of the
+earlier export's vessels that this one does not write (a vessel dropped, or renamed) are
+removed — only files its manifest names, so that no autopilot is handed a stale mission; other
+formats' files and anything comcore did not write are left. A folder exported into before
+manifests were written (session 23) keeps its old files: nothing says they are comcore's.
 """
 
 from __future__ import annotations
@@ -26,11 +38,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from comcore.errors import SolutionFileError
+from comcore.errors import InputError, OutputError, SolutionFileError
 from comcore.io.atomic import write_text_atomic
 from comcore.model.solution import Solution
 
-__all__ = ["Waypoint", "FORMATS", "waypoints", "export_missions"]
+__all__ = ["Waypoint", "FORMATS", "MANIFEST", "Exported", "waypoints", "export_missions", "file_names"]
 
 FORMATS = ("qgc-wpl", "qgc-plan", "geojson", "csv")
 _SUFFIX = {"qgc-wpl": ".waypoints", "qgc-plan": ".plan", "geojson": ".geojson", "csv": ".csv"}
@@ -40,6 +52,8 @@ MAV_FRAME_GLOBAL = 0
 MAV_FRAME_GLOBAL_RELATIVE_ALT = 3
 MAV_AUTOPILOT_ARDUPILOTMEGA = 3
 MAV_TYPE_SURFACE_BOAT = 11
+#: The folder's manifest: which file is whose, format by format (see the module docstring).
+MANIFEST = "missions.json"
 
 
 @dataclass(frozen=True)
@@ -81,8 +95,34 @@ def _safe_name(vessel: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]", "_", vessel)
 
 
-def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_cell: bool = False) -> list[Path]:
-    """Write one mission file per vessel into ``out_dir``; the files written."""
+def file_names(vessels: list[str], suffix: str) -> dict[str, str]:
+    """Each vessel's file name: her id made safe, and ``-2``, ``-3`` … after it where an earlier id
+    (in sorted order) has that name already, letter case aside."""
+    taken: set[str] = {MANIFEST.casefold()}
+    out = {}
+    for vessel in sorted(vessels):
+        stem = _safe_name(vessel)
+        name, k = f"{stem}{suffix}", 1
+        while name.casefold() in taken:  # (at most one more try per vessel before it)
+            k += 1
+            name = f"{stem}-{k}{suffix}"
+        taken.add(name.casefold())
+        out[vessel] = name
+    return out
+
+
+@dataclass(frozen=True)
+class Exported:
+    """What :func:`export_missions` did: the mission files written (in the order of the vessels'
+    ids), and the earlier export's files it removed."""
+
+    written: list[Path]
+    removed: list[Path]
+
+
+def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_cell: bool = False) -> Exported:
+    """Write one mission file per vessel into ``out_dir``, and its manifest. The earlier export's
+    files in this format that this one does not write are removed (see the module docstring)."""
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}")
     if solution.geo is None:
@@ -91,19 +131,57 @@ def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_
             "paths_geo",
             "not a geographic solution: give the scenario an origin and solve it again",
         )
+    folder = Path(out_dir)
+    manifest = _read_manifest(folder / MANIFEST)
     cruise = solution.geo.get("cruise_mps") or {}
     size = float(solution.geo.get("cell_size", 10.0))
     slowest = min(cruise.values()) if cruise else 1.0
     step_s = size / slowest  # the plan's step at the fleet's pace
-    written = []
-    for vessel in sorted(solution.paths):
+    names = file_names(list(solution.paths), _SUFFIX[fmt])
+    texts = {}
+    for vessel, name in names.items():
         wps = waypoints(solution, vessel, step_s=step_s, every_cell=every_cell)
-        speed = float(cruise.get(vessel, slowest))
-        text = _WRITERS[fmt](vessel, wps, speed)
-        target = Path(out_dir) / f"{_safe_name(vessel)}{_SUFFIX[fmt]}"
-        write_text_atomic(target, text)
-        written.append(target)
-    return written
+        texts[name] = _WRITERS[fmt](vessel, wps, speed=float(cruise.get(vessel, slowest)))
+    for name, text in texts.items():
+        write_text_atomic(folder / name, text)
+    earlier = manifest["formats"].get(fmt, {}).get("files", {})
+    manifest["formats"][fmt] = {"scenario": solution.scenario, "files": dict(sorted(names.items()))}
+    write_text_atomic(folder / MANIFEST, json.dumps(manifest, indent=2, allow_nan=False) + "\n")
+    removed = []
+    for name in sorted(set(earlier.values()) - set(texts)):
+        stale = folder / name  # (a plain name in this folder: _read_manifest checked)
+        if stale.is_file() and not stale.is_symlink():
+            try:
+                stale.unlink()
+            except OSError as exc:
+                raise OutputError(str(stale), None, f"cannot be removed: {exc.strerror or exc}") from exc
+            removed.append(stale)
+    return Exported([folder / name for name in texts], removed)
+
+
+def _read_manifest(path: Path) -> dict[str, Any]:
+    """The folder's manifest, or an empty one if there is none; one that is not comcore's, or names
+    a file elsewhere than in this folder, is refused (nothing is written)."""
+    if not path.exists():
+        return {"comcore_missions": 1, "formats": {}}
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise InputError(
+            str(path), None, f"cannot be read as comcore's missions manifest ({exc}); move it away"
+        ) from None
+    formats = doc.get("formats") if isinstance(doc, dict) and doc.get("comcore_missions") == 1 else None
+    if not isinstance(formats, dict):
+        raise InputError(str(path), "formats", "not comcore's missions manifest; move it away")
+    for fmt, entry in formats.items():
+        files = entry.get("files") if isinstance(entry, dict) else None
+        if not isinstance(files, dict) or not all(_plain(f) for f in files.values()):
+            raise InputError(str(path), f"formats.{fmt}.files", "must map vessels to file names in this folder")
+    return doc
+
+
+def _plain(name: Any) -> bool:
+    return isinstance(name, str) and name not in ("", ".", "..") and Path(name).name == name and "\\" not in name
 
 
 def _wpl(vessel: str, wps: list[Waypoint], speed: float) -> str:
