@@ -134,15 +134,19 @@ class LocalDask:
         ]
         from dask.distributed import Client
 
-        deadline = time.time() + 60
-        while True:  # wait for the workers to join
+        # Wait for the workers to join: two fresh processes importing dask take seconds here, and
+        # took more than a minute once while a heavy job shared the machine (session 22).
+        deadline = time.time() + 180
+        while True:
             try:
                 with Client(self.address, timeout="5s") as c:
                     if len(c.scheduler_info()["workers"]) >= workers:
                         return
             except OSError:
                 pass
-            assert time.time() < deadline, "the local Dask cluster did not come up"
+            if time.time() > deadline:
+                self.close()  # (not left running when the test fails)
+                raise AssertionError("the local Dask cluster did not come up in 180 s")
             time.sleep(0.5)
 
     def close(self):
