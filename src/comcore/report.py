@@ -63,6 +63,10 @@ def _action(e: Encounter, vid: str) -> str:
     return words
 
 
+#: The vessels a fleet plan's explanation names (a crowd's changes them by the hundred).
+_FLEET_LISTED = 8
+
+
 def explain_encounter(e: Encounter) -> str:
     """The encounter in words, as ``comcore solve --explain`` prints it."""
     added = dict(e.steps_added)
@@ -74,10 +78,15 @@ def explain_encounter(e: Encounter) -> str:
         both = " and ".join(e.vessels)
         return f"{at}: {both}, head-on under Rule 14, both alter to starboard and pass port to port: {parts}"
     if e.manoeuvre == "replan" and len(acting) != 1:
-        parts = ", ".join(f"{v} {_steps(n)}" for v, n in sorted(added.items()))
+        changed = sorted(added.items())
+        parts = ", ".join(f"{v} {_steps(n)}" for v, n in changed[:_FLEET_LISTED])
+        if len(changed) > _FLEET_LISTED:
+            parts += f" … and {len(changed) - _FLEET_LISTED} more"
         return (
-            f"{at}: {e.type} of {' and '.join(e.vessels)} left unresolved by local manoeuvres; the fleet is "
-            f"replanned by prioritised space-time search, keeping the close-quarters rules: {parts or 'no change'}"
+            f"{at}: {e.type} of {' and '.join(e.vessels)}, where neither has a compliant or a soft plan "
+            f"within the search budgets: the fleet is planned afresh, vessel after vessel in the order of "
+            f"their ids, keeping the close-quarters rules where it can (the breaches left are mended after): "
+            f"{len(changed)} vessel(s) changed, {_steps(sum(added.values()))} in all" + (f": {parts}" if parts else "")
         )
     lines = []
     for v in acting or [e.give_way or e.vessels[0]]:

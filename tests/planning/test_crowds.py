@@ -133,3 +133,16 @@ def test_a_crowd_planned_afresh_gives_the_same_plan_whatever_the_hash_seed():
         for seed in ("0", "1", "12345")
     }
     assert len(outs) == 1
+
+
+def test_the_fleet_plan_is_explained_in_one_line_of_bounded_length(small_budgets):
+    from comcore.report import explain_encounter
+
+    sol = solve(SCENES[0])
+    fleet = next(n.encounter for n in sol.nodes if len(n.splices) > 1)
+    changed = len(fleet.steps_added)
+    assert changed > 8
+    words = explain_encounter(fleet)
+    assert "the fleet is planned afresh" in words and "\n" not in words
+    assert f"{changed} vessel(s) changed" in words and f"… and {changed - 8} more" in words
+    assert len(words) < 600  # (eight vessels named, whatever the fleet's size)
