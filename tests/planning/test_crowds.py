@@ -146,3 +146,16 @@ def test_the_fleet_plan_is_explained_in_one_line_of_bounded_length(small_budgets
     assert "the fleet is planned afresh" in words and "\n" not in words
     assert f"{changed} vessel(s) changed" in words and f"… and {changed - 8} more" in words
     assert len(words) < 600  # (eight vessels named, whatever the fleet's size)
+
+
+def test_the_plan_figure_lists_the_fleet_plan_as_one(small_budgets, tmp_path):
+    from comcore.io.solution_file import read_solution, write_solution
+    from comcore.viz.figure import _encounter_label
+
+    sol = solve(SCENES[0])
+    write_solution(sol, tmp_path / "s.json")
+    back = read_solution(tmp_path / "s.json")  # (as `comcore plot` reads it)
+    k, fleet = next((k, e) for k, e in enumerate(back.encounters, 1) if len(e.steps_added) > 1)
+    assert _encounter_label(k, fleet).endswith(f"fleet replanned ({len(fleet.steps_added)} vessels)")
+    others = [_encounter_label(j, e) for j, e in enumerate(back.encounters, 1) if j != k]
+    assert others and not any("fleet replanned" in label for label in others)

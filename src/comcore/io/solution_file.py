@@ -13,8 +13,9 @@ from typing import Any
 from comcore.errors import SolutionFileError
 from comcore.io.atomic import write_text_atomic
 from comcore.io.documents import read_document
+from comcore.model.conflict import Conflict, ConflictKind
 from comcore.model.conflict import Path as VesselPath
-from comcore.model.solution import FORMAT, Encounter, Solution
+from comcore.model.solution import FORMAT, Departure, Encounter, Solution, Unresolved
 
 __all__ = ["write_solution", "solution_json", "read_solution", "read_solution_paths", "reported_speed_changes"]
 
@@ -68,27 +69,17 @@ def reported_speed_changes(doc: dict[str, Any], src: str | Path) -> dict[str, li
 
 
 def read_solution(path: str | Path) -> Solution:
-    """A whole solution file back as a :class:`Solution` (without the solution list's nodes)."""
+    """A whole solution file back as a :class:`Solution` (without the solution list's nodes): what
+    :meth:`Solution.to_dict` wrote, encounters, departures and what is unresolved included, so that
+    a plan drawn or exported from its file is the plan solved (a close-quarters conflict left
+    unresolved comes back described in plain words: the file keeps its reason, not its note)."""
     src = str(path)
     doc, paths = read_solution_paths(path)
     initial = _paths(doc, src, "initial_paths") if "initial_paths" in doc else dict(paths)
-    encounters = []
-    for k, e in enumerate(doc.get("encounters") or []):
-        try:
-            encounters.append(
-                Encounter(
-                    int(e["time"]),
-                    (int(e["cell"][0]), int(e["cell"][1])),
-                    (str(e["vessels"][0]), str(e["vessels"][1])),
-                    str(e["type"]),
-                    e.get("give_way"),
-                    e.get("stand_on"),
-                    tuple(e.get("rules") or ()),
-                    str(e.get("manoeuvre") or ""),
-                )
-            )
-        except (KeyError, IndexError, TypeError, ValueError):
-            raise SolutionFileError(src, f"encounters[{k}]", "not an encounter record") from None
+    encounters = tuple(_records(doc, src, "encounters", _encounter))
+    departures = tuple(_records(doc, src, "departures", _departure))
+    unresolved = tuple(_records(doc, src, "unresolved", _unresolved))
+    timing = doc.get("timing") if isinstance(doc.get("timing"), dict) else {}
     geo = {k: doc[k] for k in ("origin", "cell_size", "cruise_mps", "paths_geo") if k in doc} or None
     if geo is not None and not isinstance(geo.get("paths_geo"), dict):
         raise SolutionFileError(src, "paths_geo", "must map vessel ids to lists of [lat, lon]")
@@ -97,7 +88,85 @@ def read_solution(path: str | Path) -> Solution:
         status=str(doc.get("status", "")),
         paths=paths,
         initial_paths=initial,
-        encounters=tuple(encounters),
-        iterations=int(doc.get("iterations") or 0),
+        encounters=encounters,
+        unresolved=unresolved,
+        iterations=_count(doc, src, "iterations"),
+        timing={str(k): v for k, v in timing.items() if isinstance(v, (int, float)) and not isinstance(v, bool)},
+        departures=departures,
+        method=str(doc.get("method") or "comcore"),
         geo=geo,
     )
+
+
+_RECORD = {"encounters": "an encounter", "departures": "a departure", "unresolved": "an unresolved"}
+
+
+def _records(doc: dict[str, Any], src: str, key: str, make: Any) -> list[Any]:
+    raw = doc.get(key) or []
+    if not isinstance(raw, list):
+        raise SolutionFileError(src, key, "must be a list of records")
+    out = []
+    for k, r in enumerate(raw):
+        try:
+            out.append(make(r))
+        except (KeyError, IndexError, TypeError, ValueError, AttributeError):
+            raise SolutionFileError(src, f"{key}[{k}]", f"not {_RECORD[key]} record") from None
+    return out
+
+
+def _count(doc: dict[str, Any], src: str, key: str) -> int:
+    n = doc.get(key) or 0
+    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+        raise SolutionFileError(src, key, f"must be a whole number, not {n!r}")
+    return n
+
+
+def _pair(raw: Any) -> tuple[str, str]:
+    a, b = raw
+    return str(a), str(b)
+
+
+def _cell(raw: Any) -> tuple[int, int]:
+    x, y = raw
+    if isinstance(x, bool) or isinstance(y, bool) or not isinstance(x, int) or not isinstance(y, int):
+        raise ValueError("a cell is two integers")
+    return x, y
+
+
+def _encounter(e: dict[str, Any]) -> Encounter:
+    return Encounter(
+        int(e["time"]),
+        _cell(e["cell"]),
+        _pair(e["vessels"]),
+        str(e["type"]),
+        e.get("give_way"),
+        e.get("stand_on"),
+        tuple(str(r) for r in e.get("rules") or ()),
+        str(e.get("manoeuvre") or ""),
+        conflict=str(e.get("conflict") or "vertex"),
+        steps_added=tuple((str(v), int(n)) for v, n in (e.get("steps_added") or {}).items()),
+        holds=tuple((str(v), tuple(int(t) for t in ts)) for v, ts in (e.get("holds") or {}).items()),
+        actions=tuple((str(v), str(a)) for v, a in (e.get("actions") or {}).items()),
+    )
+
+
+def _departure(d: dict[str, Any]) -> Departure:
+    rules = d["rules"]
+    if not isinstance(rules, list) or len(rules) != 2:
+        raise ValueError("rules is ['2(b)', rule]")
+    return Departure(
+        int(d["time"]), _pair(d["vessels"]), str(d["type"]), d.get("give_way"), d.get("stand_on"), str(rules[1]),
+        str(d.get("reason") or ""),
+    )  # fmt: skip
+
+
+def _unresolved(u: dict[str, Any]) -> Unresolved:
+    t, (a, b), kind = int(u["time"]), _pair(u["vessels"]), ConflictKind(u.get("conflict") or "vertex")
+    cell = _cell(u["cell"])
+    if kind is ConflictKind.SWAP:
+        conflict = Conflict.swap(t, a, cell, b, _cell(u["other_cell"]))
+    elif kind is ConflictKind.CLOSE_QUARTERS:
+        conflict = Conflict.close_quarters(t, cell, a, b, f"{a} and {b} in close quarters at step {t}")
+    else:
+        conflict = Conflict.vertex(t, cell, a, b)
+    return Unresolved(conflict, str(u["type"]), u.get("give_way"), u.get("stand_on"), str(u.get("reason") or ""))
