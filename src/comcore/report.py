@@ -84,8 +84,8 @@ def explain_encounter(e: Encounter) -> str:
             parts += f" … and {len(changed) - _FLEET_LISTED} more"
         return (
             f"{at}: {e.type} of {' and '.join(e.vessels)}, where neither has a compliant or a soft plan "
-            f"within the search budgets: the fleet is planned afresh, vessel after vessel in the order of "
-            f"their ids, keeping the close-quarters rules where it can (the breaches left are mended after): "
+            f"within the search budgets: the fleet is planned afresh, vessel after vessel, the shortest "
+            f"voyages first, keeping the close-quarters rules where it can (the breaches left are mended after): "
             f"{len(changed)} vessel(s) changed, {_steps(sum(added.values()))} in all" + (f": {parts}" if parts else "")
         )
     lines = []

@@ -8,7 +8,7 @@ them, 63 of its 74 s — and a fifth of them (54, with 31 % of their expansions)
 again, the same vessel after one other vessel's change, with the same answer: in the
 non-compliant round both vessels of an encounter are searched and one plan is taken, and the
 other vessel meets the next problem with the fleet around her as it was. Now a crowd makes
-few (transit 500 on 128 × 128: none; with 10 % land: 4), but they are repeated the same way.
+few (transit 500 on 128 × 128: none; with 10 % land: 1; the crowd suite: none), but they are repeated the same way.
 
 A search reads the fleet only about the moves out of the states it expands: whether the cell
 at the next step is taken, whether a move would swap cells with another vessel; and the step

@@ -14,18 +14,20 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    wider to starboard, or pass astern; if neither vessel has a plan that keeps the
    rules, the safe plan with fewest breaches is taken and its breaches are reported
    as Rule 2(b) departures. The replanned vessel is then *certified*.
-3. **Prioritised planning** of the whole fleet with the same planner, restarting
-   with a failed vessel promoted to first, at most once per vessel — as soon as a
+3. **Prioritised planning** of the whole fleet with the same planner, the shortest
+   voyages first, restarting with a failed vessel promoted to first, at most once
+   per vessel — as soon as a
    problem has no vessel with a compliant or a soft plan within the budgets
    (:data:`STRICT_BUDGET`, :data:`SOFT_BUDGET`). That is a crowd past mending vessel
    by vessel: before session 23 such a vessel took the last resort (the shortest
    safe plan from her start, the rules left out of the search), and a crowd took
    hundreds of them, most of its time, for hundreds of departures — transit 1000
    from the borders of 256 × 256: 1 863 departures and 38 028 steps added in 51 s,
-   where the fleet planned afresh has 11 departures and 7 018 steps added, found in
-   half a second. The fleet plan is safe; the solution list then goes on from it
-   with every vessel uncertified (a new watch), so its breaches are mended like any
-   problem (transit 1000: 3 departures left), now with the last resorts. If no
+   where the fleet planned afresh (shortest voyages first) has 4 departures and
+   5 509 steps added, found in 0.3 s. The fleet plan is safe; the solution list then
+   goes on from it with every vessel uncertified (a new watch), so its breaches are
+   mended like any problem (transit 1000: 2 departures left), now with the last
+   resorts. If no
    vessel order gives every vessel a plan, the problem goes back to step 2 with the
    last resorts. Past the fleet plan, a breach that no plan of either vessel mends
    leaves both as they are (certified, the breach reported), as long as the plan is
@@ -459,10 +461,16 @@ def _fewest_breaches(
 
 def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work | None = None) -> dict[str, Path] | None:
     """Every vessel from her start, one after another, each around those planned before her (with
-    the budgets of :func:`_replan`, and within ``work``)."""
+    the budgets of :func:`_replan`, and within ``work``): the shortest voyages first (the fewest
+    cells a plan of hers can have, start to goal), then by id.
+
+    Shortest first (session 23), against id order, on the 12 crowds of ``benchmarks/crowd_suite.py``
+    that plan their fleet afresh: steps added 19 105 → 15 322 (fewer in all 12), departures 147 →
+    130 (fewer or as many in 10), 2.5 → 2.4 s; longest first: 25 060 steps, 134 departures, 5.3 s.
+    A short voyage is over soon, so it stands in the others' way for few steps."""
     work = work or Work()
     headings = {v.id: v.heading for v in scenario.vessels}
-    order = sorted(vessels)
+    order = sorted(vessels, key=lambda v: (_fewest_cells(vessels[v]), v))
     tried: set[tuple[str, ...]] = set()
     for _ in range(len(order) + 1):
         tried.add(tuple(order))
