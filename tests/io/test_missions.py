@@ -185,3 +185,15 @@ def test_a_manifest_that_is_not_comcores_stops_the_export_before_anything_is_wri
     assert len(err) == 1 and "missions.json" in err[0] and (field is None or field in err[0])
     assert sorted(p.name for p in out.iterdir()) == ["missions.json"]
     assert (tmp_path / "elsewhere.csv").read_text() == "keep"
+
+
+def test_a_renamed_vessel_whose_file_differs_only_in_case_keeps_her_new_mission(tmp_path):
+    """``Red`` renamed ``red``: on a case-blind disk her new ``red.plan`` is the old ``Red.plan``,
+    so the earlier export's name is not removed (on this disk both are kept: one is stale, but
+    removing it could remove the new one elsewhere)."""
+    out = tmp_path / "m"
+    assert main(["export", str(_geo_solution(tmp_path, ["Red"], "a")), "--format", "qgc-plan", "-o", str(out)]) == 0
+    assert main(["export", str(_geo_solution(tmp_path, ["red"], "b")), "--format", "qgc-plan", "-o", str(out)]) == 0
+    assert (out / "red.plan").is_file()
+    assert (out / "Red.plan").is_file()  # (not removed: on a case-blind disk it is red.plan)
+    assert _manifest(out)["formats"]["qgc-plan"]["files"] == {"red": "red.plan"}

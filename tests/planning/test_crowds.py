@@ -159,3 +159,16 @@ def test_the_plan_figure_lists_the_fleet_plan_as_one(small_budgets, tmp_path):
     assert _encounter_label(k, fleet).endswith(f"fleet replanned ({len(fleet.steps_added)} vessels)")
     others = [_encounter_label(j, e) for j, e in enumerate(back.encounters, 1) if j != k]
     assert others and not any("fleet replanned" in label for label in others)
+
+
+def test_a_fleet_no_order_can_plan_is_unresolved_and_says_so():
+    """Two vessels head-on in a one-cell-wide channel cannot pass: no replan, no fleet plan in
+    either order, no last resort; the answer names that, not a later step's failure."""
+    from comcore.model import Grid, Heading, Scenario, Vessel
+
+    channel = Scenario(
+        "channel", Grid(5, 1), (Vessel("a", (0, 0), (4, 0), Heading.E), Vessel("b", (4, 0), (0, 0), Heading.W))
+    )
+    sol = solve(channel)
+    assert not sol.solved
+    assert [u.reason for u in sol.unresolved] == ["no vessel order gives every vessel a safe plan"]

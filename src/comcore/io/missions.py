@@ -23,7 +23,8 @@ one file on the case-blind disks of many ground stations — are told apart by `
 … in the order of their ids (the first keeps the plain name), so only the manifest maps such a
 vessel to her file. Exported again into the same folder in the same format, the files of the
 earlier export's vessels that this one does not write (a vessel dropped, or renamed) are
-removed — only files its manifest names, so that no autopilot is handed a stale mission; other
+removed — only files its manifest names, and none that differs from a new one only in letter
+case (on a case-blind disk it is the new one) — so that no autopilot is handed a stale mission; other
 formats' files and anything comcore did not write are left. A folder exported into before
 manifests were written (session 23) keeps its old files: nothing says they are comcore's.
 """
@@ -103,7 +104,7 @@ def file_names(vessels: list[str], suffix: str) -> dict[str, str]:
     for vessel in sorted(vessels):
         stem = _safe_name(vessel)
         name, k = f"{stem}{suffix}", 1
-        while name.casefold() in taken:  # (at most one more try per vessel before it)
+        while name.casefold() in taken:  # (bounded: each try takes k one further past the names taken)
             k += 1
             name = f"{stem}-{k}{suffix}"
         taken.add(name.casefold())
@@ -148,7 +149,8 @@ def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_
     manifest["formats"][fmt] = {"scenario": solution.scenario, "files": dict(sorted(names.items()))}
     write_text_atomic(folder / MANIFEST, json.dumps(manifest, indent=2, allow_nan=False) + "\n")
     removed = []
-    for name in sorted(set(earlier.values()) - set(texts)):
+    kept = {name.casefold() for name in texts} | {MANIFEST.casefold()}  # (one file on a case-blind disk)
+    for name in sorted(n for n in set(earlier.values()) if n.casefold() not in kept):
         stale = folder / name  # (a plain name in this folder: _read_manifest checked)
         if stale.is_file() and not stale.is_symlink():
             try:

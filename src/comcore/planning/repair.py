@@ -16,22 +16,20 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    as Rule 2(b) departures. The replanned vessel is then *certified*.
 3. **Prioritised planning** of the whole fleet with the same planner, the shortest
    voyages first, restarting with a failed vessel promoted to first, at most once
-   per vessel — as soon as a
-   problem has no vessel with a compliant or a soft plan within the budgets
-   (:data:`STRICT_BUDGET`, :data:`SOFT_BUDGET`). That is a crowd past mending vessel
-   by vessel: before session 23 such a vessel took the last resort (the shortest
-   safe plan from her start, the rules left out of the search), and a crowd took
-   hundreds of them, most of its time, for hundreds of departures — transit 1000
-   from the borders of 256 × 256: 1 863 departures and 38 028 steps added in 51 s,
-   where the fleet planned afresh (shortest voyages first) has 4 departures and
+   per vessel — as soon as a problem has no vessel with a compliant or a soft plan
+   within the budgets (:data:`STRICT_BUDGET`, :data:`SOFT_BUDGET`). That is a crowd
+   past mending vessel by vessel: before session 23 such a vessel took the last
+   resort (the shortest safe plan from her start, the rules left out of the
+   search), and a crowd took hundreds of them, most of its time, for hundreds of
+   departures — transit 1000 from the borders of 256 × 256: 1 863 departures and
+   38 028 steps added in 51 s, where the fleet planned afresh has 4 departures and
    5 509 steps added, found in 0.3 s. The fleet plan is safe; the solution list then
    goes on from it with every vessel uncertified (a new watch), so its breaches are
    mended like any problem (transit 1000: 2 departures left), now with the last
-   resorts. If no
-   vessel order gives every vessel a plan, the problem goes back to step 2 with the
-   last resorts. Past the fleet plan, a breach that no plan of either vessel mends
-   leaves both as they are (certified, the breach reported), as long as the plan is
-   safe.
+   resorts. If no vessel order gives every vessel a plan, the problem goes back to
+   step 2 with the last resorts. Past the fleet plan, a breach that no plan of
+   either vessel mends leaves both as they are (certified, the breach reported), as
+   long as the plan is safe.
 
 Termination: step 1 runs at most ``max_iterations`` times. A certified vessel's
 plan never changes again (until step 3), and two certified vessels never have a
@@ -189,7 +187,7 @@ def repair(
     if compiled.on() or compiled_searches:  # (only the compiled searches say what they read)
         work.last_resorts = LastResorts(index, scenario.grid.width, scenario.grid.height)
     splices_used = 0
-    prioritised_done = False
+    prioritised_done = fleet_planned = False
     bound = max_iterations + len(vessels) + 2
     while len(nodes) < bound:
         problem = watch.earliest(certified)
@@ -218,15 +216,15 @@ def repair(
             if problem.conflict is None and earliest_conflict(paths, scenario.at_goal) is None:
                 certified.update(problem.vessels)  # a safe plan whose breach no search avoids: reported
                 continue
-            return _give_up(
-                scenario, paths, nodes, encounters, problem, "no safe plan found after prioritised planning"
-            )
+            reason = "no safe plan found after prioritised planning" if fleet_planned else _NO_ORDER
+            return _give_up(scenario, paths, nodes, encounters, problem, reason)
         prioritised_done = True
         whole = _prioritised(scenario, vessels, work)
         if whole is None:
             if work.out:
                 return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
             continue  # the same problem again, now with the last resorts
+        fleet_planned = True
         situation = _situation(index.tracks, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
@@ -248,6 +246,7 @@ def repair(
     return Outcome(paths, nodes, encounters, [], departures)
 
 
+_NO_ORDER = "no vessel order gives every vessel a safe plan"
 #: How the reason of a solve stopped by its ``max_expansions`` begins.
 SEARCH_LIMIT = "search limit reached"
 
@@ -428,12 +427,14 @@ def _replan(
     otherwise fill the space-time volume in front of her — 1.7 million expansions, 40 s, for one
     such vessel among 1000 on 256 × 256 — and so would the soft one (with a breach costing even
     one step, the open episodes with a crowd multiply the states: 1.7 million expansions again).
-    Past both budgets the vessel takes the shortest safe plan, found with the rules left out of
-    the search (the complete last resort), and its breaches are counted and reported as Rule 2(b)
-    departures; asked again for the same vessel while the fleet it read is unchanged, it is given
-    again rather than searched (:mod:`.last_resorts`: the same plan). No search of the 300-scene
-    transit suite comes near either budget (the largest takes 4 929 expansions), so the budgets
-    change no plan there.
+    Past both budgets, with ``last_resort`` (once the fleet has been planned afresh: :func:`repair`),
+    the vessel takes the shortest safe plan, found with the rules left out of the search (the
+    complete last resort), and its breaches are counted and reported as Rule 2(b) departures;
+    asked again for the same vessel while the fleet it read is unchanged, it is given again rather
+    than searched (:mod:`.last_resorts`: the same plan). Without ``last_resort`` she has no plan
+    then. No search of the 300-scene transit suite comes near either budget (the largest takes
+    4 929 expansions), so the budgets change no plan there but one scene's, where a vessel has
+    no soft plan from her start at all.
     """
     planner = SpaceTimePlanner(scenario.grid, index, index.headings, scenario.at_goal, exclude=vessel.id)
     if not compliant:
