@@ -77,7 +77,7 @@ def explain_encounter(e: Encounter) -> str:
         parts = ", ".join(f"{v} {_steps(added[v])}" for v in acting)
         both = " and ".join(e.vessels)
         return f"{at}: {both}, head-on under Rule 14, both alter to starboard and pass port to port: {parts}"
-    if e.manoeuvre == "replan" and len(acting) != 1:
+    if e.fleet_replan:
         changed = sorted(added.items())
         parts = ", ".join(f"{v} {_steps(n)}" for v, n in changed[:_FLEET_LISTED])
         if len(changed) > _FLEET_LISTED:

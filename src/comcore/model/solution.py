@@ -55,6 +55,12 @@ class Encounter:
     holds: tuple[tuple[str, tuple[int, ...]], ...] = ()  # steps each vessel holds (slows down)
     actions: tuple[tuple[str, str], ...] = ()  # per changed vessel, her first deviation: starboard | port | slow-down
 
+    @property
+    def fleet_replan(self) -> bool:
+        """Whether this is the solution list's fleet plan (its step 3: every vessel planned afresh),
+        not one vessel's replan: a ``replan`` that changed any number of vessels but one."""
+        return self.manoeuvre == "replan" and len(self.steps_added) != 1
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "time": self.time,

@@ -278,7 +278,7 @@ def mark_scale(ax: Axes, g: Grid) -> float:
 
 
 def _encounter_label(k: int, e: Any) -> str:
-    if e.manoeuvre == "replan" and len(e.steps_added) > 1:  # (the fleet planned afresh: report.explain_encounter)
+    if e.fleet_replan:
         return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}\nfleet replanned ({len(e.steps_added)} vessels)"
     if e.type == "crossing":
         return f"{k}: crossing t={e.time}\n{e.give_way} gives way\n{e.stand_on} stands on"
