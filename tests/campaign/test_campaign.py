@@ -404,3 +404,55 @@ def test_the_rate_plot_counts_vessels_in_whole_numbers():
     fig.canvas.draw()
     ticks = [t for t in fig.axes[0].get_xticks() if 2 <= t <= 4]
     assert ticks == [2, 3, 4]  # (not 2.25, 2.5, ...)
+
+
+CROWD = {
+    "name": "crowd",
+    "families": [
+        {
+            "name": "calm",
+            "count": 3,
+            "grid": {"width": 10, "height": 10},
+            "vessels": 4,
+            "traffic": "transit",
+            "seed": 5,
+        },
+        {"name": "crowded", "count": 3, "grid": {"width": 24, "height": 24}, "vessels": 50, "traffic": "transit"},
+    ],
+    "steps": ["solve"],
+    "chunk_size": 2,
+}
+
+
+def test_the_results_say_which_scenes_planned_their_fleet_afresh(tmp_path, monkeypatch):
+    """Budgets cut so that the crowded family's fleets are past mending vessel by vessel (the
+    serial executor runs in this process, so it sees them)."""
+    from comcore.planning import repair
+
+    monkeypatch.setattr(repair, "STRICT_BUDGET", 200)
+    monkeypatch.setattr(repair, "SOFT_BUDGET", 200)
+    out = tmp_path / "out"
+    assert main(["campaign", str(write_spec(tmp_path, CROWD)), "-o", str(out), "--executor", "serial"]) == 0
+    table = rows(out)
+    by = {f: [r["fleet_replan"] for r in table if r["family"] == f] for f in ("calm", "crowded")}
+    assert by["calm"] == [False, False, False] and any(by["crowded"])
+    assert main(["campaign", "report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "fleet planned afresh" in text
+    assert f"| {sum(by['crowded'])} of 3 |" in text and "| 0 of 3 |" in text
+
+
+def test_chunks_written_before_a_column_was_added_read_null_there(tmp_path):
+    """A campaign resumed with a later comcore: its older chunks have no ``fleet_replan``."""
+    import pyarrow.parquet as pq
+
+    spec = {**CROWD, "families": CROWD["families"][:1]}
+    out = tmp_path / "out"
+    assert main(["campaign", str(write_spec(tmp_path, spec)), "-o", str(out), "--executor", "serial"]) == 0
+    first = sorted((out / "chunks").iterdir())[0]
+    pq.write_table(pq.read_table(first).drop_columns(["fleet_replan"]), first)  # (as an older comcore wrote it)
+    (out / "results.parquet").unlink()
+    assert main(["campaign", str(write_spec(tmp_path, spec)), "-o", str(out), "--executor", "serial"]) == 0
+    assert [r["fleet_replan"] for r in rows(out)] == [None, None, False]
+    assert main(["campaign", "report", str(out)]) == 0
+    assert "| 0 of 1 |" in (out / "report.md").read_text()

@@ -47,6 +47,8 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("phase1_s", "float"),
     ("phase2_s", "float"),
     ("sim_s", "float"),
+    # (added in session 23, last so that a reader by position keeps its columns; older chunks read null)
+    ("fleet_replan", "bool"),
 )
 TIMING_COLUMNS = ("phase1_s", "phase2_s", "sim_s")
 
@@ -90,6 +92,7 @@ def evaluate_scene(
         enc_overtaking=types["overtaking"],
         enc_obstruction=types["obstruction"],
         departures=len(sol.departures),
+        fleet_replan=any(e.fleet_replan for e in sol.encounters),
         waits=sum(len(ts) for ts in sol.speed_changes().values()),
         steps_added=sum(sol.steps_added().values()),
         phase1_s=sol.timing["phase1_s"],

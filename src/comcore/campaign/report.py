@@ -62,8 +62,8 @@ def write_report(root: str | Path) -> Path:
         f"{len(rows)} scenes; rates with 95 % Wilson intervals.",
         "",
         "| family | scenes | vessels | solved | valid | close-quarters compliant | departures | "
-        "median time | p95 time | median steps added | min simulated separation |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "fleet planned afresh | median time | p95 time | median steps added | min simulated separation |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for f in spec.families:
         rs = groups.get(f.name, [])
@@ -80,7 +80,7 @@ def write_report(root: str | Path) -> Path:
         lines.append(
             f"| {f.name} | {len(rs)} | {vs[0]}–{vs[-1]} | {_pct(len(solved), len(rs))} | "
             f"{valid} | {_pct(comp, judged)} | "
-            f"{sum(r['departures'] or 0 for r in solved)} | {1000 * median(times):.1f} ms | "
+            f"{sum(r['departures'] or 0 for r in solved)} | {_afresh(rs)} | {1000 * median(times):.1f} ms | "
             f"{1000 * times[min(len(times) - 1, int(0.95 * len(times)))]:.1f} ms | "
             f"{median([r['steps_added'] or 0 for r in solved]) if solved else '—'} | "
             f"{f'{min(sims):.2f} m' if sims else '—'} |"
@@ -103,6 +103,13 @@ def write_report(root: str | Path) -> Path:
     out = root / "report.md"
     write_text_atomic(out, "\n".join(lines) + "\n")
     return out
+
+
+def _afresh(rs: list[dict[str, Any]]) -> str:
+    """In how many scenes the solution list planned the fleet afresh (a crowd past mending vessel by
+    vessel: docs/colregs.md); "—" where the results predate the column (session 23)."""
+    known = [r for r in rs if r.get("fleet_replan") is not None]
+    return f"{sum(bool(r['fleet_replan']) for r in known)} of {len(known)}" if known else "—"
 
 
 def _plots(root: Path, rows: list[dict[str, Any]]) -> None:

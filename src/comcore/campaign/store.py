@@ -69,7 +69,8 @@ class ResultStore:
         import pyarrow.parquet as pq
 
         tables = [pq.read_table(self.chunk_path(f, s)) for f, s, _ in spec.chunks()]
-        table = pa.concat_tables(tables) if tables else pa.Table.from_pylist([], schema=_schema())
+        # (a chunk written before a column was added has none: it reads null there)
+        table = pa.concat_tables(tables, promote_options="default") if tables else _schema().empty_table()
         order = {f.name: k for k, f in enumerate(spec.families)}
         rows = sorted(table.to_pylist(), key=lambda r: (order[r["family"]], r["index"]))
         keys = [(r["family"], r["index"]) for r in rows]
