@@ -12,6 +12,9 @@ def encounter_line(e: Encounter) -> str:
     """One encounter in words, with its rule and roles."""
     where = f"t={e.time} cell {list(e.cell)}"
     rules = ", ".join(e.rules)
+    if e.fleet_replan:  # (not one vessel's manoeuvre: explain_encounter says why)
+        pair, n = " and ".join(e.vessels), len(e.steps_added)
+        return f"{where} {e.type}: {pair} — fleet planned afresh, {n} vessel(s) changed"
     if e.type == "crossing":
         return f"{where} crossing: {e.give_way} gives way, {e.stand_on} stands on — {e.manoeuvre} (Rules {rules})"
     return f"{where} {e.type}: {' and '.join(e.vessels)} — {e.manoeuvre} (Rule {rules})"

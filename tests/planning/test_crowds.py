@@ -172,3 +172,15 @@ def test_a_fleet_no_order_can_plan_is_unresolved_and_says_so():
     sol = solve(channel)
     assert not sol.solved
     assert [u.reason for u in sol.unresolved] == ["no vessel order gives every vessel a safe plan"]
+
+
+def test_the_summary_names_the_fleet_plan_as_such(small_budgets):
+    from comcore.report import encounter_line, summary_lines
+
+    sc = SCENES[0]
+    sol = solve(sc)
+    fleet = next(e for e in sol.encounters if e.fleet_replan)
+    line = encounter_line(fleet)
+    assert line.endswith(f"— fleet planned afresh, {len(fleet.steps_added)} vessel(s) changed")
+    assert "gives way" not in line  # (no vessel of the pair made it alone)
+    assert sum("fleet planned afresh" in ln for ln in summary_lines(sc, sol)) == 1
