@@ -171,7 +171,30 @@ def test_a_fleet_no_order_can_plan_is_unresolved_and_says_so():
     )
     sol = solve(channel)
     assert not sol.solved
-    assert [u.reason for u in sol.unresolved] == ["no vessel order gives every vessel a safe plan"]
+    assert [u.reason for u in sol.unresolved] == ["no vessel order gives every vessel a safe plan (2 orders tried)"]
+
+
+def test_a_fleet_plan_tries_at_most_its_orders(monkeypatch):
+    """Five vessels in a one-cell channel, two of them head-on: every order fails, and the fleet
+    plan stops at ``FLEET_ORDERS`` (a harbour of 200 vessels tried one order a vessel: 796 s)."""
+    from comcore.model import Grid, Heading, Scenario, Vessel
+
+    e, w = Heading.E, Heading.W
+    fleet = [Vessel("a", (0, 0), (10, 0), e), Vessel("b", (10, 0), (0, 0), w)]
+    fleet += [Vessel(f"c{k}", (2 + 2 * k, 0), (3 + 2 * k, 0), e) for k in range(3)]
+    channel = Scenario("channel", Grid(11, 1), tuple(fleet))
+    orders = []
+    real = repair.FleetIndex
+
+    def counted(*args, **kwargs):
+        orders.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(repair, "FLEET_ORDERS", 3)
+    monkeypatch.setattr(repair, "FleetIndex", counted)
+    sol = solve(channel)
+    assert [u.reason for u in sol.unresolved] == ["no vessel order gives every vessel a safe plan (3 orders tried)"]
+    assert len(orders) == 1 + 3  # (the solution list's own index, then one an order)
 
 
 def test_the_summary_names_the_fleet_plan_as_such(small_budgets):

@@ -35,8 +35,8 @@ Termination: step 1 runs at most ``max_iterations`` times. A certified vessel's
 plan never changes again (until step 3), and two certified vessels never have a
 problem (the later one was planned around the earlier), so every problem involves
 an uncertified vessel and every successful step 2 certifies one: at most one per
-vessel. Step 3 runs at most once, with at most ``n + 1`` orders of ``n`` bounded
-searches, and after it every vessel is certified at most once more (by step 2, or
+vessel. Step 3 runs at most once, with at most ``min(n + 1, FLEET_ORDERS)`` orders of
+``n`` bounded searches, and after it every vessel is certified at most once more (by step 2, or
 with a breach kept). The whole loop is therefore bounded by
 ``max_iterations + 2n + 2`` nodes.
 """
@@ -74,6 +74,12 @@ _LOOKBACK = (2, 4, 8)  # steps before the encounter from which a replan may star
 #: for the shortest safe plan. See :func:`_replan`.
 STRICT_BUDGET = 20_000
 SOFT_BUDGET = 20_000
+#: The vessel orders a fleet plan may try (:func:`_prioritised`: each failure puts the vessel that
+#: failed first). No crowd of the bench or of ``benchmarks/crowd_suite.py`` needs more than 3; a
+#: harbour of 200 vessels on 64 × 64 (``traffic.harbour_scene``), which no order plans, tried one
+#: order a vessel, 3.5 s each: its solve ended unresolved after 796 s, and with 8 orders after 54 s,
+#: the same answer.
+FLEET_ORDERS = 8
 
 
 @dataclass
@@ -101,6 +107,8 @@ class Work:
         self.compiled_searches = compiled_searches
         #: The last-resort answers of the solve's fleet index, kept while they hold (set by `repair`).
         self.last_resorts: LastResorts | None = None
+        #: The vessel orders the fleet plan tried (set by `_prioritised`; for the reason of a failure).
+        self.orders_tried = 0
 
     @property
     def left(self) -> int | None:
@@ -216,7 +224,7 @@ def repair(
             if problem.conflict is None and earliest_conflict(paths, scenario.at_goal) is None:
                 certified.update(problem.vessels)  # a safe plan whose breach no search avoids: reported
                 continue
-            reason = "no safe plan found after prioritised planning" if fleet_planned else _NO_ORDER
+            reason = "no safe plan found after prioritised planning" if fleet_planned else _no_order(work)
             return _give_up(scenario, paths, nodes, encounters, problem, reason)
         prioritised_done = True
         whole = _prioritised(scenario, vessels, work)
@@ -246,7 +254,11 @@ def repair(
     return Outcome(paths, nodes, encounters, [], departures)
 
 
-_NO_ORDER = "no vessel order gives every vessel a safe plan"
+def _no_order(work: Work) -> str:
+    n = work.orders_tried
+    return f"no vessel order gives every vessel a safe plan ({n} order{'' if n == 1 else 's'} tried)"
+
+
 #: How the reason of a solve stopped by its ``max_expansions`` begins.
 SEARCH_LIMIT = "search limit reached"
 
@@ -473,8 +485,9 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work |
     headings = {v.id: v.heading for v in scenario.vessels}
     order = sorted(vessels, key=lambda v: (_fewest_cells(vessels[v]), v))
     tried: set[tuple[str, ...]] = set()
-    for _ in range(len(order) + 1):
+    for _ in range(min(len(order) + 1, FLEET_ORDERS)):
         tried.add(tuple(order))
+        work.orders_tried = len(tried)
         planned: dict[str, Path] = {}
         index = FleetIndex(scenario.at_goal, headings)
         failed = None
