@@ -75,10 +75,11 @@ _LOOKBACK = (2, 4, 8)  # steps before the encounter from which a replan may star
 STRICT_BUDGET = 20_000
 SOFT_BUDGET = 20_000
 #: The vessel orders a fleet plan may try (:func:`_prioritised`: each failure puts the vessel that
-#: failed first). No crowd of the bench or of ``benchmarks/crowd_suite.py`` needs more than 3; a
+#: failed first). No crowd of the bench or of ``benchmarks/crowd_suite.py`` needs more than 3. A
 #: harbour of 200 vessels on 64 × 64 (``traffic.harbour_scene``), which no order plans, tried one
-#: order a vessel, 3.5 s each: its solve ended unresolved after 796 s, and with 8 orders after 54 s,
-#: the same answer.
+#: order a vessel, 3.5 s each, when up to ``n + 1`` were allowed (627eb9a's solve of it, which
+#: reached the fleet plan only past its last resorts, ended unresolved after 796 s); with 8 it
+#: ends after 54 s, with the same answer.
 FLEET_ORDERS = 8
 
 
