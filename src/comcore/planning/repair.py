@@ -237,8 +237,7 @@ def repair(
         situation = _situation(index.tracks, problem)
         splices = tuple(Splice(v, 0, paths[v], whole[v]) for v in sorted(whole) if whole[v] != paths[v])
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
-        for s in splices:
-            _enter({s.vessel: _spliced(paths[s.vessel], s)}, {}, paths, index, None)
+        _apply(splices, paths, index, None)  # (no watch: a new one is made below)
         _record(nodes, encounters, problem, encounter, splices)
         # The fresh plan is safe; its breaches are then mended like any (a new watch: the old one
         # dropped the pairs of certified vessels for good), each vessel certified once more at most.
@@ -291,7 +290,7 @@ def _record(nodes, encounters, problem, encounter, splices) -> None:  # type: ig
     encounters.append(encounter)
 
 
-def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch) -> None:  # type: ignore[no-untyped-def]
+def _apply(splices, paths, index: FleetIndex, watch: ProblemWatch | None) -> None:  # type: ignore[no-untyped-def]
     for s in splices:
         _enter({s.vessel: _spliced(paths[s.vessel], s)}, {}, paths, index, watch)
 
