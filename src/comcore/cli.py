@@ -260,7 +260,7 @@ def _plot(args: argparse.Namespace) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     import json
 
-    from comcore.sim.metrics import summarise
+    from comcore.sim.metrics import hulls_touched, summarise
     from comcore.sim.simulator import SimConfig, simulate
 
     if not 0 < args.dt <= 1.0:
@@ -298,7 +298,7 @@ def _simulate(args: argparse.Namespace) -> int:
                 f"comcore: error: t={e['t']} s: vessels {', '.join(e['vessels'])} disagree: {e['detail']}",
                 file=sys.stderr,
             )
-    if summary["min_hull_clearance_m"] is not None and summary["min_hull_clearance_m"] < 0:
+    if hulls_touched(summary):
         print(f"comcore: error: hulls touch at t={summary['min_separation_t']} s", file=sys.stderr)
         bad = True
     return EXIT_UNSOLVED if bad else EXIT_OK

@@ -41,7 +41,7 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: boo
     Returns the number of problems (unresolved scenarios, disagreeing or unsafe runs).
     """
     from comcore.io.trace_file import write_trace
-    from comcore.sim.metrics import summarise
+    from comcore.sim.metrics import hulls_touched, summarise
     from comcore.sim.simulator import SimConfig, simulate
     from comcore.viz.figure import save_plan_figure
     from comcore.viz.motion import save_animation, save_run_figure
@@ -63,8 +63,7 @@ def run_demo(out_dir: Path, echo: Callable[[str], None] = print, *, animate: boo
         scenario = load_scenario(scenario_path(name))
         result = simulate(scenario, None, SimConfig(trigger_cells=3.0))
         summary = summarise(result)
-        touching = summary["min_hull_clearance_m"] is not None and summary["min_hull_clearance_m"] < 0
-        failures += bool(summary["disagreements"] or touching or not summary["all_arrived"])
+        failures += bool(summary["disagreements"] or hulls_touched(summary) or not summary["all_arrived"])
         events = "; ".join(f"t={e['t']:.0f} s {', '.join(e['encounters'])}" for e in summary["events"])
         echo(
             f"{name}: {summary['replans']} replan(s) [{events}], {summary['disagreements']} disagreement(s); "

@@ -8,7 +8,7 @@ from typing import Any
 
 from comcore.sim.simulator import SimResult
 
-__all__ = ["summarise", "closest_approach"]
+__all__ = ["summarise", "closest_approach", "hulls_touched"]
 
 
 def closest_approach(result: SimResult) -> dict[str, Any]:
@@ -27,6 +27,13 @@ def closest_approach(result: SimResult) -> dict[str, Any]:
                 if clearance < best["hull_clearance_m"]:
                     best = {"separation_m": d, "t": t, "vessels": [a.vessel, b.vessel], "hull_clearance_m": clearance}
     return best
+
+
+def hulls_touched(summary: dict[str, Any]) -> bool:
+    """Whether the run :func:`summarise` summed up brought two hulls together (no closest approach,
+    ``None``, is no touch)."""
+    clearance = summary["min_hull_clearance_m"]
+    return clearance is not None and clearance < 0
 
 
 def summarise(result: SimResult) -> dict[str, Any]:
