@@ -44,7 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from comcore.bench.timing import best_of
-from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
+from comcore.io.atomic import make_folder, write_text_atomic
 from comcore.model.scenario import AtGoal, Scenario
 
 __all__ = ["Instance", "instances", "run_bench"]
@@ -510,6 +510,8 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
+    from comcore.viz.figure import write_png
+
     done = [r for r in rows if r.get("solved") and r.get("total_s")]
     fig = Figure(figsize=(11, 4.8))
     FigureCanvasAgg(fig)
@@ -572,6 +574,4 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         ax.legend(fontsize=7, loc="upper left")
     left.set_ylabel("time to solve (s)")
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    write_bytes_atomic(path, buf.getvalue())
+    write_png(path, fig, 120)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import math
 from collections import defaultdict
 from pathlib import Path
@@ -11,7 +10,7 @@ from typing import Any
 
 from comcore.campaign.store import ResultStore
 from comcore.errors import InputError
-from comcore.io.atomic import write_bytes_atomic, write_text_atomic
+from comcore.io.atomic import write_text_atomic
 from comcore.planning.repair import SEARCH_LIMIT
 
 __all__ = ["wilson", "write_report"]
@@ -202,7 +201,7 @@ def _compliance(rs: list[dict[str, Any]]) -> tuple[float, float, float]:
 
 
 def _save(fig: Any, path: Path) -> None:
+    from comcore.viz.figure import write_png
+
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    write_bytes_atomic(path, buf.getvalue())
+    write_png(path, fig, 110)

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["draw_plan", "draw_water", "plan_figure", "save_plan_figure", "vessel_colours"]
+__all__ = ["draw_plan", "draw_water", "plan_figure", "save_plan_figure", "vessel_colours", "write_png"]
 
 _PALETTE = (
     "tab:red",
@@ -324,7 +324,11 @@ def save_plan_figure(
     before: bool = False,
 ) -> None:
     """Draw and write a PNG atomically (headless: no pyplot, no display needed)."""
-    fig = plan_figure(scenario, solution, title=title, before=before)
+    write_png(path, plan_figure(scenario, solution, title=title, before=before), dpi)
+
+
+def write_png(path: str | Path, fig: Figure, dpi: int) -> None:
+    """``fig`` rendered as a PNG at ``dpi`` and written atomically (every figure comcore writes)."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     write_bytes_atomic(path, buf.getvalue())
