@@ -118,7 +118,7 @@ def free_port():
 class LocalDask:
     """A real Dask scheduler and workers, started on loopback as separate processes."""
 
-    def __init__(self, workers=2):
+    def __init__(self, workers=2, worker_env=None):
         self.port = free_port()
         self.address = f"tcp://127.0.0.1:{self.port}"
         dask = str(Path(sys.executable).with_name("dask"))
@@ -128,7 +128,9 @@ class LocalDask:
         )
         self.workers = [
             subprocess.Popen(
-                [dask, "worker", self.address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard"], **quiet
+                [dask, "worker", self.address, "--nthreads", "1", "--nworkers", "1", "--no-dashboard"],
+                env=None if worker_env is None else {**os.environ, **worker_env},
+                **quiet,
             )
             for _ in range(workers)
         ]
@@ -456,3 +458,139 @@ def test_chunks_written_before_a_column_was_added_read_null_there(tmp_path):
     assert [r["fleet_replan"] for r in rows(out)] == [None, None, False]
     assert main(["campaign", "report", str(out)]) == 0
     assert "| 0 of 1 |" in (out / "report.md").read_text()
+
+
+def test_the_folder_records_its_planner(serial):
+    from comcore import __version__
+    from comcore.campaign.made_by import made_by
+
+    _, out = serial
+    recorded = json.loads((out / "made_by.json").read_text())
+    assert recorded == made_by() and recorded["comcore"] == __version__ and len(recorded["sources"]) == 16
+    meta = pq.read_schema(out / "results.parquet").metadata
+    assert meta[b"comcore"].decode() == __version__ and meta[b"comcore_sources"].decode() == recorded["sources"]
+    assert main(["campaign", "report", str(out)]) == 0
+    assert f"made by comcore {__version__} (sources {recorded['sources']})" in (out / "report.md").read_text()
+
+
+def test_the_planners_digest_follows_its_sources(tmp_path):
+    """A copy of the package gives the same digest; one edited file another (each in a fresh process)."""
+    import shutil
+
+    import comcore
+
+    here = Path(comcore.__file__).parent
+    for name, edit in (("same", False), ("edited", True)):
+        shutil.copytree(here, tmp_path / name / "comcore", ignore=shutil.ignore_patterns("__pycache__", "*.nb?"))
+        if edit:
+            with open(tmp_path / name / "comcore" / "planning" / "solver.py", "a") as f:
+                f.write("# another planner\n")
+    code = "import json; from comcore.campaign.made_by import made_by; print(json.dumps(made_by()))"
+
+    def digest(folder):
+        env = {**os.environ, "PYTHONPATH": str(folder)}
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+        return json.loads(done.stdout)["sources"]
+
+    from comcore.campaign.made_by import made_by
+
+    assert digest(tmp_path / "same") == made_by()["sources"] != digest(tmp_path / "edited")
+
+
+def resumable(serial, tmp_path):
+    """A copy of the serial campaign's folder, its last chunk removed (as if killed before it)."""
+    import shutil
+
+    _, out = serial
+    folder = tmp_path / "copy"
+    shutil.copytree(out, folder)
+    (folder / "results.parquet").unlink()
+    (folder / "results.csv").unlink()
+    sorted((folder / "chunks").iterdir())[-1].unlink()
+    return folder
+
+
+def snapshot(folder):
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_resuming_with_another_planner_is_refused_before_anything_is_written(serial, tmp_path, capsys):
+    spec, _ = serial
+    folder = resumable(serial, tmp_path)
+    planner = json.loads((folder / "made_by.json").read_text())
+    (folder / "made_by.json").write_text(json.dumps({**planner, "sources": "0123456789abcdef"}))
+    before = snapshot(folder)
+    assert main(["campaign", str(spec), "-o", str(folder), "--executor", "serial"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0] == (
+        f"comcore: error: {folder / 'made_by.json'}: comcore: these results were made by comcore "
+        f"{planner['comcore']} (sources 0123456789abcdef), this is comcore {planner['comcore']} "
+        f"(sources {planner['sources']}): resuming would mix two planners' rows; give a new results folder"
+    )
+    assert snapshot(folder) == before
+    (folder / "made_by.json").write_text(json.dumps(planner))  # the same planner resumes it
+    assert main(["campaign", str(spec), "-o", str(folder), "--executor", "serial"]) == 0
+    assert rows(folder) == rows(serial[1])
+
+
+def test_a_folder_that_does_not_name_its_planner_is_refused_once_it_holds_rows(serial, tmp_path, capsys):
+    spec, _ = serial
+    folder = resumable(serial, tmp_path)
+    (folder / "made_by.json").unlink()
+    before = snapshot(folder)
+    assert main(["campaign", str(spec), "-o", str(folder), "--executor", "serial"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "made_by.json: missing: these results were made by a comcore that did not record" in err[0]
+    assert snapshot(folder) == before
+    (folder / "made_by.json").write_text("[1, 2]")
+    assert main(["campaign", str(spec), "-o", str(folder), "--executor", "serial"]) == 2
+    assert "made_by.json: not comcore's" in capsys.readouterr().err
+    for chunk in (folder / "chunks").iterdir():  # no rows yet: the folder is simply started
+        chunk.unlink()
+    (folder / "made_by.json").unlink()
+    assert main(["campaign", str(spec), "-o", str(folder), "--executor", "serial"]) == 0
+    assert rows(folder) == rows(serial[1])
+
+
+def test_a_worker_that_is_not_the_drivers_planner_refuses_its_chunk():
+    from comcore.campaign.evaluate import run_chunk
+    from comcore.campaign.made_by import PlannerMismatchError, made_by
+
+    assert run_chunk(SPEC, "random-8", 0, 1, made_by())[0]["status"] == "solved"
+    with pytest.raises(PlannerMismatchError, match=r"a worker runs comcore .* \(sources [0-9a-f]{16}\), the campaign"):
+        run_chunk(SPEC, "random-8", 0, 1, {**made_by(), "sources": "0123456789abcdef"})
+
+
+def test_a_dask_cluster_with_another_comcore_on_its_workers_stops_the_campaign(tmp_path, capsys):
+    """Real workers (``dask worker`` processes) importing an edited copy of the package."""
+    import shutil
+
+    import comcore
+
+    alt = tmp_path / "alt"
+    shutil.copytree(Path(comcore.__file__).parent, alt / "comcore", ignore=shutil.ignore_patterns("__pycache__"))
+    with open(alt / "comcore" / "planning" / "solver.py", "a") as f:
+        f.write("# another planner\n")
+    cluster = LocalDask(workers=1, worker_env={"PYTHONPATH": str(alt)})
+    try:
+        out = tmp_path / "d"
+        code = main(
+            [
+                "campaign",
+                str(write_spec(tmp_path)),
+                "-o",
+                str(out),
+                "--executor",
+                "dask",
+                "--scheduler",
+                cluster.address,
+            ]
+        )
+    finally:
+        cluster.close()
+    assert code == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert (
+        err[-1].startswith("comcore: a worker runs comcore") and "install the same comcore on every worker" in err[-1]
+    )
+    assert not list((out / "chunks").glob("*.parquet")) and not (out / "results.parquet").exists()

@@ -129,10 +129,15 @@ PREFER_COMPILED_FROM = 10
 PREFER_COMPILED_SCENES = 5000
 
 
-def run_chunk(spec_doc: dict[str, Any], family: str, start: int, stop: int) -> list[dict[str, Any]]:
-    """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping)."""
+def run_chunk(
+    spec_doc: dict[str, Any], family: str, start: int, stop: int, planner: dict[str, str] | None = None
+) -> list[dict[str, Any]]:
+    """Evaluate scenes ``start..stop-1`` of ``family`` (a picklable task: the spec travels as a mapping),
+    first checking that this process is the driver's ``planner`` (:func:`~comcore.campaign.made_by.check_worker`)."""
+    from comcore.campaign.made_by import check_worker
     from comcore.planning import compiled
 
+    check_worker(planner)
     spec: CampaignSpec = spec_from_mapping(spec_doc, "campaign")
     fam = spec.family(family)
     if fam.vessels[1] >= PREFER_COMPILED_FROM or fam.count >= PREFER_COMPILED_SCENES:  # (the load won back)

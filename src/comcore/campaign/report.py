@@ -8,6 +8,7 @@ from pathlib import Path
 from statistics import median
 from typing import Any
 
+from comcore.campaign.made_by import describe
 from comcore.campaign.store import ResultStore
 from comcore.errors import InputError
 from comcore.io.atomic import write_text_atomic
@@ -55,10 +56,12 @@ def write_report(root: str | Path) -> Path:
     groups: dict[str, list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
         groups[r["family"]].append(r)
+    planner = ResultStore.planner_of(root)
+    made = describe(planner) if planner else "a comcore from before campaigns recorded their planner"
     lines = [
         f"# Campaign {spec.name}",
         "",
-        f"{len(rows)} scenes; rates with 95 % Wilson intervals.",
+        f"{len(rows)} scenes, made by {made}; rates with 95 % Wilson intervals.",
         "",
         "| family | scenes | vessels | solved | valid | close-quarters compliant | departures | "
         "fleet planned afresh | median time | p95 time | median steps added | min simulated separation |",

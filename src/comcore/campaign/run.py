@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from comcore.campaign.evaluate import run_chunk
+from comcore.campaign.made_by import made_by
 from comcore.campaign.spec import CampaignSpec
 from comcore.campaign.store import ResultStore
 from comcore.errors import ComcoreError, InputError, MissingExtraError
@@ -55,8 +56,9 @@ def run_campaign(
     dask = _dask_client(workers, scheduler) if executor == "dask" else None
     bar = None
     try:
+        planner = made_by()
         store = ResultStore(out_dir)
-        store.open(spec_doc)
+        store.open(spec_doc, planner)
         chunks = spec.chunks()
         todo = [c for c in chunks if not store.done(c[0], c[1])]
         t0 = time.perf_counter()
@@ -70,10 +72,10 @@ def run_campaign(
             for c in todo:
                 store_chunk(c, run_chunk(spec_doc, *c))
         elif executor == "process":
-            _run_pool(spec_doc, todo, workers, store_chunk)
+            _run_pool(spec_doc, todo, workers, store_chunk, planner)
         elif executor == "dask":
             assert dask is not None
-            _run_dask(spec_doc, todo, dask[0], store_chunk)
+            _run_dask(spec_doc, todo, dask[0], store_chunk, planner)
         else:
             raise ValueError(f"executor must be one of {EXECUTORS}")
     finally:
@@ -126,6 +128,7 @@ def _run_pool(
     todo: list[tuple[str, int, int]],
     workers: int | None,
     store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
+    planner: dict[str, str],
 ) -> None:
     from concurrent.futures import FIRST_COMPLETED, wait
     from concurrent.futures.process import BrokenProcessPool
@@ -135,7 +138,7 @@ def _run_pool(
         if not remaining:
             return
         pool = worker_pool(workers)
-        futures = {pool.submit(run_chunk, spec_doc, *c): c for c in remaining}
+        futures = {pool.submit(run_chunk, spec_doc, *c, planner): c for c in remaining}
         broken = False
         try:
             pending = set(futures)
@@ -197,13 +200,16 @@ def _run_dask(
     todo: list[tuple[str, int, int]],
     client,  # type: ignore[no-untyped-def]
     store_chunk: Callable[[tuple[str, int, int], list[dict[str, Any]]], None],
+    planner: dict[str, str],
 ) -> None:
     """Each chunk a task of ``client``'s cluster, its rows stored as it comes back (the caller closes both)."""
     from dask.distributed import as_completed
 
     futures = {}
     for c in todo:
-        fut = client.submit(run_chunk, spec_doc, *c, pure=False, retries=3, key=f"comcore-{c[0]}-{c[1]}-{os.getpid()}")
+        fut = client.submit(
+            run_chunk, spec_doc, *c, planner, pure=False, retries=3, key=f"comcore-{c[0]}-{c[1]}-{os.getpid()}"
+        )
         futures[fut] = c
     for fut in as_completed(list(futures)):
         store_chunk(futures[fut], fut.result())

@@ -1,6 +1,9 @@
-"""The results folder: the spec, one Parquet file per finished chunk, the final tables.
+"""The results folder: the spec, the planner, one Parquet file per finished chunk, the final tables.
 
-``RESULTS_DIR/spec.yaml`` is the campaign's spec; ``chunks/<family>--<start>.parquet``
+``RESULTS_DIR/spec.yaml`` is the campaign's spec; ``made_by.json`` the planner that makes its
+rows (:mod:`~comcore.campaign.made_by`: comcore's version and a digest of its sources; the
+folder is resumed only by that planner, and ``results.parquet`` carries it in its metadata,
+keys ``comcore`` and ``comcore_sources``); ``chunks/<family>--<start>.parquet``
 each chunk's rows, written atomically (temp file and rename) as soon as the chunk is
 done; ``results.parquet`` and ``results.csv`` the whole table, rebuilt from the chunks
 (sorted by family order and index, one row per scene) when the campaign completes. A
@@ -11,12 +14,14 @@ so nothing is lost and nothing is counted twice.
 from __future__ import annotations
 
 import io
+import json
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 from comcore.campaign.evaluate import COLUMNS
+from comcore.campaign.made_by import describe
 from comcore.campaign.spec import CampaignSpec, spec_from_mapping
 from comcore.errors import InputError
 from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
@@ -24,28 +29,69 @@ from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
 __all__ = ["ResultStore"]
 
 
-def _schema():  # type: ignore[no-untyped-def]
+MADE_BY = "made_by.json"
+
+
+def _schema(planner: dict[str, str] | None = None):  # type: ignore[no-untyped-def]
     import pyarrow as pa
 
     kinds = {"str": pa.string(), "int": pa.int64(), "float": pa.float64(), "bool": pa.bool_()}
-    return pa.schema([(name, kinds[kind]) for name, kind in COLUMNS])
+    meta = None if planner is None else {"comcore": planner["comcore"], "comcore_sources": planner["sources"]}
+    return pa.schema([(name, kinds[kind]) for name, kind in COLUMNS], metadata=meta)
 
 
 class ResultStore:
     def __init__(self, root: str | Path) -> None:
         self.root = Path(root)
         self.chunk_dir = self.root / "chunks"
+        self.planner: dict[str, str] | None = None  # (set by open)
 
-    def open(self, spec_doc: dict[str, Any]) -> None:
-        """Start a campaign in this folder, or resume it; a folder of another campaign is refused."""
-        spec_file = self.root / "spec.yaml"
+    def open(self, spec_doc: dict[str, Any], planner: dict[str, str]) -> None:
+        """Start a campaign in this folder, or resume it; a folder of another campaign, or of this
+        campaign made by another planner than ``planner`` (:func:`~comcore.campaign.made_by.made_by`),
+        is refused before anything is written."""
+        spec_file, planner_file = self.root / "spec.yaml", self.root / MADE_BY
         text = yaml.safe_dump(spec_doc, sort_keys=True)
-        if spec_file.exists():
-            if yaml.safe_load(spec_file.read_text()) != yaml.safe_load(text):
-                raise InputError(str(self.root), "spec.yaml", "this folder holds another campaign's results")
-        else:
+        if spec_file.exists() and yaml.safe_load(spec_file.read_text()) != yaml.safe_load(text):
+            raise InputError(str(self.root), "spec.yaml", "this folder holds another campaign's results")
+        if planner_file.exists():
+            recorded = self._recorded(planner_file)
+            if recorded != planner:
+                raise InputError(
+                    str(planner_file),
+                    "comcore",
+                    f"these results were made by {describe(recorded)}, this is {describe(planner)}: resuming "
+                    "would mix two planners' rows; give a new results folder",
+                )
+        elif self.chunk_dir.is_dir() and any(self.chunk_dir.glob("*.parquet")):
+            raise InputError(
+                str(self.root),
+                MADE_BY,
+                "missing: these results were made by a comcore that did not record itself, so resuming could "
+                "mix two planners' rows; give a new results folder",
+            )
+        if not spec_file.exists():
             write_text_atomic(spec_file, text)
+        if not planner_file.exists():
+            write_text_atomic(planner_file, json.dumps(planner, indent=2, sort_keys=True) + "\n")
+        self.planner = planner
         make_folder(self.chunk_dir)
+
+    @staticmethod
+    def _recorded(planner_file: Path) -> dict[str, str]:
+        try:
+            doc = json.loads(planner_file.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise InputError(str(planner_file), None, f"unreadable: {exc}") from None
+        if not (isinstance(doc, dict) and all(isinstance(doc.get(k), str) for k in ("comcore", "sources"))):
+            raise InputError(str(planner_file), None, "not comcore's: needs the strings 'comcore' and 'sources'")
+        return {"comcore": doc["comcore"], "sources": doc["sources"]}
+
+    @classmethod
+    def planner_of(cls, root: str | Path) -> dict[str, str] | None:
+        """The planner a results folder records (``None``: one made before comcore recorded it)."""
+        f = Path(root) / MADE_BY
+        return cls._recorded(f) if f.exists() else None
 
     def chunk_path(self, family: str, start: int) -> Path:
         return self.chunk_dir / f"{family}--{start:09d}.parquet"
@@ -57,7 +103,7 @@ class ResultStore:
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        table = pa.Table.from_pylist(rows, schema=_schema())
+        table = pa.Table.from_pylist(rows, schema=_schema(self.planner))
         buf = io.BytesIO()
         pq.write_table(table, buf)
         write_bytes_atomic(self.chunk_path(family, start), buf.getvalue())
@@ -76,7 +122,7 @@ class ResultStore:
         keys = [(r["family"], r["index"]) for r in rows]
         if len(set(keys)) != len(keys):
             raise RuntimeError("a scene appears twice in the chunks")
-        table = pa.Table.from_pylist(rows, schema=_schema())
+        table = pa.Table.from_pylist(rows, schema=_schema(self.planner))
         buf = io.BytesIO()
         pq.write_table(table, buf)
         write_bytes_atomic(self.root / "results.parquet", buf.getvalue())
