@@ -153,6 +153,10 @@ def random_scene(
     return Scenario(f"random-{width}x{height}-n{vessels}-s{seed}", grid, tuple(fleet), at_goal)
 
 
+#: The lowest grid a harbour fits: two rows of berths, the breakwater, a row of open water.
+HARBOUR_MIN_HEIGHT = 4
+
+
 def harbour_scene(
     seed: int,
     *,
@@ -165,7 +169,10 @@ def harbour_scene(
 ) -> Scenario:
     """A harbour approach: a breakwater across the south of the area with a two-cell mouth
     in the middle; about half the fleet is bound in (from the open borders to berths inside),
-    the rest is leaving (from berths to the open borders)."""
+    the rest is leaving (from berths to the open borders). The grid must be at least
+    :data:`HARBOUR_MIN_HEIGHT` cells high: berths, the breakwater, and water north of it."""
+    if height < HARBOUR_MIN_HEIGHT:
+        raise ValueError(f"a harbour needs a grid at least {HARBOUR_MIN_HEIGHT} cells high, not {height}")
     rng = random.Random(f"harbour/{seed}/{width}x{height}/{vessels}/{land}")
     wall_y = max(2, height // 4)
     mouth = {width // 2 - 1, width // 2}

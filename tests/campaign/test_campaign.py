@@ -82,6 +82,10 @@ def test_spec_is_checked():
         spec_from_mapping(dict(SPEC, colour=1), "bad.yaml")
     with pytest.raises(InputError, match="steps"):
         spec_from_mapping(dict(SPEC, steps=["solve", "fly"]), "bad.yaml")
+    low = dict(SPEC["families"][1], grid={"width": 9, "height": 3})  # (no water north of a breakwater)
+    with pytest.raises(InputError, match=r"families\[0\]\.grid\.height: harbour traffic needs a grid at least 4"):
+        spec_from_mapping(dict(SPEC, families=[low]), "bad.yaml")
+    spec_from_mapping(dict(SPEC, families=[dict(low, grid={"width": 3, "height": 4})]), "ok.yaml")
     for size in (float("inf"), float("nan"), 0, True, "10"):  # the scenario files' rule (model.grid.cell_size_problem)
         family = dict(SPEC["families"][0], grid={"width": 10, "height": 10, "cell_size": size})
         with pytest.raises(InputError, match=r"families\[0\]\.grid\.cell_size: must be a positive number of metres"):
@@ -594,3 +598,29 @@ def test_a_dask_cluster_with_another_comcore_on_its_workers_stops_the_campaign(t
         err[-1].startswith("comcore: a worker runs comcore") and "install the same comcore on every worker" in err[-1]
     )
     assert not list((out / "chunks").glob("*.parquet")) and not (out / "results.parquet").exists()
+
+
+def test_a_scene_with_no_room_for_a_vessel_is_a_row_that_says_so(tmp_path):
+    """A small harbour mostly land (9 × 4, 59 %): no voyage fits; the campaign goes on to the end."""
+    doc = {
+        "name": "cramped",
+        "families": [
+            {
+                "name": "h",
+                "count": 3,
+                "grid": {"width": 9, "height": 4},
+                "vessels": 10,
+                "traffic": "harbour",
+                "land": 0.59,
+            }
+        ],
+        "steps": ["solve", "check", "simulate"],
+    }
+    out = tmp_path / "out"
+    assert main(["campaign", str(write_spec(tmp_path, doc)), "-o", str(out), "--executor", "serial"]) == 0
+    table = rows(out)
+    assert [r["status"] for r in table] == ["no-vessel"] * 3
+    assert table[0]["reason"] == "no vessel could be placed: 59% land on 9 × 4" and table[0]["vessels"] == 0
+    assert main(["campaign", "report", str(out)]) == 0
+    text = (out / "report.md").read_text()
+    assert "| h | 3 | 0 | — |" in text and "left out of its rates: h 3 of 3." in text

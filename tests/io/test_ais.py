@@ -147,6 +147,24 @@ def test_cli_ais_bad_options(tmp_path, capsys, args):
     assert not (tmp_path / "x.yaml").exists()
 
 
+@pytest.mark.parametrize(
+    "content, said",
+    [
+        (bytes(range(256)) * 40, "not an AIS file: neither NMEA sentences (lines of !AIVDM…) nor a CSV of text"),
+        (b"\x1b[2Jmmsi,\x07\n", "not an AIS file"),  # (no terminal control characters echoed)
+        (",".join(f"c{i}" for i in range(500)).encode() + b"\n", "mmsi: no MMSI column (columns: c0, c1, "),
+    ],
+)
+def test_cli_ais_a_file_that_is_not_ais_is_one_printable_line(tmp_path, capsys, content, said):
+    f = tmp_path / "junk.nmea"
+    f.write_bytes(content)
+    out = tmp_path / "x.yaml"
+    assert main(["ais", str(f), "--origin", "57,10", "--size", "5,5", "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"{f}: {said}" in err[0] and err[0].isprintable() and len(err[0]) < 400
+    assert not out.exists()
+
+
 def test_cli_ais_with_no_position_report_says_so_and_writes_nothing(tmp_path, capsys):
     f = tmp_path / "short.csv"
     f.write_text("mmsi,lat,lon\n1,2\n")  # a row too short to read

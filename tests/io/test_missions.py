@@ -101,7 +101,11 @@ def test_export_needs_a_geographic_solution(tmp_path, capsys):
     sol = solve(load_scenario(scenario_path("paper-head-on")))
     write_solution(sol, tmp_path / "plain.json")
     assert main(["export", str(tmp_path / "plain.json"), "--format", "csv", "-o", str(tmp_path / "o")]) == 2
-    assert "not a geographic solution" in capsys.readouterr().err
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"comcore: error: {tmp_path / 'plain.json'}: paths_geo: not a geographic solution: give the scenario an "
+        "origin and solve it again"
+    ]  # (the file named, not the scenario)
     assert not (tmp_path / "o").exists()
 
 
@@ -164,6 +168,23 @@ def test_ids_that_would_share_a_file_name_get_files_of_their_own(tmp_path):
         want = expected(sol, vessel)
         got = [c for k in range(2, loader.count()) for c in (loader.wp(k).x, loader.wp(k).y)]
         assert got == pytest.approx([c for w in want for c in (w.lat, w.lon)], abs=1e-8)  # her own mission
+
+
+def test_a_long_id_gets_a_file_name_a_disk_allows(tmp_path):
+    """Two 300-character ids that differ only past the 120th: each her own file, loadable."""
+    from pymavlink import mavwp
+
+    ids = ["d" * 300, "d" * 299 + "e"]
+    solution = _geo_solution(tmp_path, ids)
+    out = tmp_path / "wpl"
+    assert main(["export", str(solution), "--format", "qgc-wpl", "-o", str(out)]) == 0
+    files = _manifest(out)["formats"]["qgc-wpl"]["files"]
+    assert files == {ids[0]: "d" * 120 + ".waypoints", ids[1]: "d" * 120 + "-2.waypoints"}  # (in id order)
+    sol = read_solution(solution)
+    for vessel, name in files.items():
+        loader = mavwp.MAVWPLoader()
+        loader.load(str(out / name))
+        assert loader.count() == 2 + len(expected(sol, vessel))
 
 
 @pytest.mark.parametrize(

@@ -2,6 +2,7 @@ import json
 
 import pytest
 
+from comcore.cli import main
 from comcore.errors import ScenarioError
 from comcore.io.scenario_file import load_scenario, scenario_from_mapping, scenario_to_mapping
 from comcore.model import AtGoal, Heading
@@ -138,3 +139,19 @@ def test_bad_json(tmp_path):
     f.write_text("{not json")
     with pytest.raises(ScenarioError, match="not valid JSON"):
         load_scenario(f)
+
+
+@pytest.mark.parametrize(
+    "name, text", [("deep.yaml", "[" * 5000 + "]" * 5000), ("deep.json", '{"a":' * 100000 + "1" + "}" * 100000)]
+)
+def test_a_file_nested_too_deeply_is_one_line_and_exit_2(tmp_path, capsys, name, text):
+    """The parsers recurse once a level: past Python's limit, a RecursionError, not a traceback."""
+    f = tmp_path / name
+    f.write_text(text)
+    out = tmp_path / "out.json"
+    assert main(["solve", str(f), "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"comcore: error: {f}: nested too deeply to read (lists or mappings inside one another hundreds of levels deep)"
+    ]
+    assert not out.exists()

@@ -61,6 +61,10 @@ _ENCOUNTER = {"time": 1, "cell": [0, 0], "vessels": ["a", "b"], "type": "crossin
         ("unresolved", [_ENCOUNTER | {"cell": [0]}], "unresolved[0]"),
         ("unresolved", {"a": 1}, "unresolved"),
         ("iterations", -1, "iterations"),
+        ("status", 7, "status: must be 'solved' or 'unresolved', not 7"),
+        ("status", "fine", "status"),
+        ("timing", "fast", "timing: must map names to seconds"),
+        ("timing", {"phase1_s": "1 ms"}, "timing"),
     ],
 )
 def test_a_bad_record_is_one_line_naming_it(tmp_path, capsys, key, bad, field):

@@ -51,6 +51,8 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("fleet_replan", "bool"),
 )
 TIMING_COLUMNS = ("phase1_s", "phase2_s", "sim_s")
+#: The status of a scene the family's generator placed no vessel in (nothing to plan).
+NO_VESSEL = "no-vessel"
 
 
 def evaluate_scene(
@@ -76,6 +78,12 @@ def evaluate_scene(
         at_goal=family.at_goal,
         vessels=len(sc.vessels),
     )
+    if not sc.vessels:  # (a family's land can leave a small grid no room for any voyage)
+        row.update(
+            status=NO_VESSEL,
+            reason=f"no vessel could be placed: {family.land:.0%} land on {family.width} × {family.height}",
+        )
+        return row
     try:
         sol = solve(sc, max_expansions=max_expansions)
     except NoPathError as exc:

@@ -8,6 +8,7 @@ from pathlib import Path
 from statistics import median
 from typing import Any
 
+from comcore.campaign.evaluate import NO_VESSEL
 from comcore.campaign.made_by import describe
 from comcore.campaign.store import ResultStore
 from comcore.errors import InputError
@@ -67,10 +68,17 @@ def write_report(root: str | Path) -> Path:
         "fleet planned afresh | median time | p95 time | median steps added | min simulated separation |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    empty: list[str] = []
     for f in spec.families:
         rs = groups.get(f.name, [])
-        if not rs:
+        planned = [r for r in rs if r["status"] != NO_VESSEL]  # (rates over the scenes with a voyage)
+        if len(planned) < len(rs):
+            empty.append(f"{f.name} {len(rs) - len(planned)} of {len(rs)}")
+        if not planned:
+            if rs:
+                lines.append(f"| {f.name} | {len(rs)} | 0 |" + " — |" * 9)
             continue
+        rs = planned
         solved = [r for r in rs if r["status"] == "solved"]
         checked = [r for r in solved if r["valid"] is not None]
         judged = sum(r["cq_judged"] or 0 for r in checked)
@@ -87,6 +95,13 @@ def write_report(root: str | Path) -> Path:
             f"{median([r['steps_added'] or 0 for r in solved]) if solved else '—'} | "
             f"{f'{min(sims):.2f} m' if sims else '—'} |"
         )
+    if empty:
+        lines += [
+            "",
+            f"Scenes with no room for a vessel (status `{NO_VESSEL}`: the family's land), left out of its rates: "
+            + "; ".join(empty)
+            + ".",
+        ]
     stopped = [r for r in rows if r["status"] == "unresolved" and (r["reason"] or "").startswith(SEARCH_LIMIT)]
     if stopped:
         lines += [
@@ -120,9 +135,11 @@ def _plots(root: Path, rows: list[dict[str, Any]]) -> None:
 
 
 def _by_fleet(rows: list[dict[str, Any]]) -> tuple[list[int], dict[int, list[dict[str, Any]]]]:
+    """The rows by fleet size, scenes with no vessel left out (nothing was planned in them)."""
     by_n: dict[int, list[dict[str, Any]]] = defaultdict(list)
     for r in rows:
-        by_n[r["vessels"]].append(r)
+        if r["vessels"]:
+            by_n[r["vessels"]].append(r)
     return sorted(by_n), by_n
 
 
@@ -152,7 +169,8 @@ def rate_figure(rows: list[dict[str, Any]]) -> Any:
     ax.set_xlabel("vessels in the scene")
     ax.set_ylabel("share (95 % interval)")
     ax.set_ylim(0, 1.05)
-    ax.legend(fontsize=8)
+    if ns:  # (every scene empty: nothing drawn, no legend)
+        ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return fig
 
@@ -169,6 +187,8 @@ def time_figure(rows: list[dict[str, Any]]) -> Any:
     ax = fig.add_subplot()
     med = [median([(r["phase1_s"] or 0) + (r["phase2_s"] or 0) for r in by_n[n]]) for n in ns]
     ax.plot(ns, [1000 * max(m, 1e-6) for m in med], "o-", label="median solve time")
+    if not ns:  # (every scene empty: an empty figure, on linear axes)
+        return fig
     ax.set_xscale("log")
     ax.set_yscale("log")
     plain = FuncFormatter(lambda v, _: f"{v:g}")  # (not 2×10⁰: the counts and times as numbers)

@@ -191,9 +191,13 @@ def _csv(lines: list[str], source: str, skipped: dict[str, int]) -> Iterator[Ais
             if n in header:
                 cols[key] = header.index(n)
                 break
+    named = ", ".join(header)
+    if "\ufffd" in named or not named.isprintable():  # (bytes that are not text, or control characters)
+        raise InputError(source, None, "not an AIS file: neither NMEA sentences (lines of !AIVDM…) nor a CSV of text")
     for need in ("mmsi", "lat", "lon"):
         if need not in cols:
-            raise InputError(source, need, f"no {need.upper()} column (columns: {', '.join(header)})")
+            shown = named if len(named) <= 200 else named[:200] + "…"
+            raise InputError(source, need, f"no {need.upper()} column (columns: {shown})")
     for row in reader:
         if not row or all(not c.strip() for c in row):
             continue

@@ -39,6 +39,9 @@ def _reject_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return out
 
 
+_TOO_DEEP = "nested too deeply to read (lists or mappings inside one another hundreds of levels deep)"
+
+
 def parse_document(text: str, source: str, *, as_json: bool, error: type[InputError] = InputError) -> Any:
     """Parse ``text`` as JSON (``as_json``) or YAML; raise ``error`` naming ``source``."""
     if not text.strip():
@@ -48,6 +51,8 @@ def parse_document(text: str, source: str, *, as_json: bool, error: type[InputEr
             return json.loads(text, object_pairs_hook=_reject_duplicates)
         except ValueError as exc:
             raise error(source, None, f"not valid JSON: {exc}") from None
+        except RecursionError:
+            raise error(source, None, _TOO_DEEP) from None
     try:
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
@@ -55,6 +60,8 @@ def parse_document(text: str, source: str, *, as_json: bool, error: type[InputEr
         where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise error(source, None, f"not valid YAML: {problem}{where}") from None
+    except RecursionError:
+        raise error(source, None, _TOO_DEEP) from None
 
 
 def read_document(path: str | Path, *, error: type[InputError] = InputError) -> Any:

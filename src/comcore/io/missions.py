@@ -18,8 +18,9 @@ there.
 **The folder's manifest**, ``missions.json``, says which file is whose, format by format:
 ``{"comcore_missions": 1, "formats": {FORMAT: {"scenario": NAME, "files": {VESSEL: FILE}}}}``.
 A file is named after her id with every character but letters, digits, ``_``, ``.`` and ``-``
-made ``_``; two ids that would share a name — ``boat 1`` and ``boat_1``, or ``Red`` and ``red``,
-one file on the case-blind disks of many ground stations — are told apart by ``-2``, ``-3``
+made ``_``, its first 120 characters (:data:`NAME_CHARS`: a disk allows 255 bytes a name);
+two ids that would share a name — ``boat 1`` and ``boat_1``, or ``Red`` and ``red``, one file
+on the case-blind disks of many ground stations — are told apart by ``-2``, ``-3``
 … in the order of their ids (the first keeps the plain name), so only the manifest maps such a
 vessel to her file. Exported again into the same folder in the same format, the files of the
 earlier export's vessels that this one does not write (a vessel dropped, or renamed) are
@@ -43,7 +44,16 @@ from comcore.errors import InputError, OutputError, SolutionFileError
 from comcore.io.atomic import write_text_atomic
 from comcore.model.solution import Solution
 
-__all__ = ["Waypoint", "FORMATS", "MANIFEST", "Exported", "waypoints", "export_missions", "file_names"]
+__all__ = [
+    "Waypoint",
+    "FORMATS",
+    "MANIFEST",
+    "Exported",
+    "waypoints",
+    "export_missions",
+    "file_names",
+    "not_geographic",
+]
 
 FORMATS = ("qgc-wpl", "qgc-plan", "geojson", "csv")
 _SUFFIX = {"qgc-wpl": ".waypoints", "qgc-plan": ".plan", "geojson": ".geojson", "csv": ".csv"}
@@ -57,6 +67,13 @@ MAV_TYPE_SURFACE_BOAT = 11
 MANIFEST = "missions.json"
 
 
+def not_geographic(source: str) -> SolutionFileError:
+    """The error of a solution without ``paths_geo``, naming ``source`` (its file, where known)."""
+    return SolutionFileError(
+        source, "paths_geo", "not a geographic solution: give the scenario an origin and solve it again"
+    )
+
+
 @dataclass(frozen=True)
 class Waypoint:
     step: int  # the plan step she reaches it
@@ -68,11 +85,7 @@ class Waypoint:
 def waypoints(solution: Solution, vessel: str, *, step_s: float, every_cell: bool = False) -> list[Waypoint]:
     """The waypoints of one vessel: start, every course change or hold, goal."""
     if solution.geo is None:
-        raise SolutionFileError(
-            solution.scenario or "solution",
-            "paths_geo",
-            "not a geographic solution: give the scenario an origin and solve it again",
-        )
+        raise not_geographic(solution.scenario or "solution")
     path = solution.paths[vessel]
     geo = solution.geo["paths_geo"][vessel]
     out: list[Waypoint] = []
@@ -92,8 +105,13 @@ def _heading(a: Any, b: Any) -> tuple[int, int]:
     return (b[0] - a[0], b[1] - a[1])
 
 
+#: A file's name keeps at most this many characters of her id: disks allow 255 bytes a name, and
+#: the id's characters are ASCII once made safe, so the de-dup suffix and extension always fit.
+NAME_CHARS = 120
+
+
 def _safe_name(vessel: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]", "_", vessel)
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", vessel)[:NAME_CHARS]
 
 
 def file_names(vessels: list[str], suffix: str) -> dict[str, str]:
@@ -127,11 +145,7 @@ def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}")
     if solution.geo is None:
-        raise SolutionFileError(
-            solution.scenario or "solution",
-            "paths_geo",
-            "not a geographic solution: give the scenario an origin and solve it again",
-        )
+        raise not_geographic(solution.scenario or "solution")
     folder = Path(out_dir)
     manifest = _read_manifest(folder / MANIFEST)
     cruise = solution.geo.get("cruise_mps") or {}

@@ -15,7 +15,7 @@ from comcore.io.atomic import write_text_atomic
 from comcore.io.documents import read_document
 from comcore.model.conflict import Conflict, ConflictKind
 from comcore.model.conflict import Path as VesselPath
-from comcore.model.solution import FORMAT, Departure, Encounter, Solution, Unresolved
+from comcore.model.solution import FORMAT, Departure, Encounter, Solution, Status, Unresolved
 
 __all__ = ["write_solution", "solution_json", "read_solution", "read_solution_paths", "reported_speed_changes"]
 
@@ -79,19 +79,24 @@ def read_solution(path: str | Path) -> Solution:
     encounters = tuple(_records(doc, src, "encounters", _encounter))
     departures = tuple(_records(doc, src, "departures", _departure))
     unresolved = tuple(_records(doc, src, "unresolved", _unresolved))
-    timing = doc.get("timing") if isinstance(doc.get("timing"), dict) else {}
+    timing = doc.get("timing") or {}
+    if not isinstance(timing, dict) or not all(_number(v) for v in timing.values()):
+        raise SolutionFileError(src, "timing", "must map names to seconds")
+    status = doc.get("status", "")
+    if status not in ("", Status.SOLVED, Status.UNRESOLVED):  # ("": a plan another tool wrote, with none)
+        raise SolutionFileError(src, "status", f"must be {Status.SOLVED!r} or {Status.UNRESOLVED!r}, not {status!r}")
     geo = {k: doc[k] for k in ("origin", "cell_size", "cruise_mps", "paths_geo") if k in doc} or None
     if geo is not None and not isinstance(geo.get("paths_geo"), dict):
         raise SolutionFileError(src, "paths_geo", "must map vessel ids to lists of [lat, lon]")
     return Solution(
         scenario=str(doc.get("scenario", "")),
-        status=str(doc.get("status", "")),
+        status=status,
         paths=paths,
         initial_paths=initial,
         encounters=encounters,
         unresolved=unresolved,
         iterations=_count(doc, src, "iterations"),
-        timing={str(k): v for k, v in timing.items() if isinstance(v, (int, float)) and not isinstance(v, bool)},
+        timing={str(k): v for k, v in timing.items()},
         departures=departures,
         method=str(doc.get("method") or "comcore"),
         geo=geo,
@@ -112,6 +117,10 @@ def _records(doc: dict[str, Any], src: str, key: str, make: Any) -> list[Any]:
         except (KeyError, IndexError, TypeError, ValueError, AttributeError):
             raise SolutionFileError(src, f"{key}[{k}]", f"not {_RECORD[key]} record") from None
     return out
+
+
+def _number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 def _count(doc: dict[str, Any], src: str, key: str) -> int:
