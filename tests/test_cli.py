@@ -146,6 +146,42 @@ def test_plot_from_files(tmp_path):
     assert fig.read_bytes()[:4] == b"\x89PNG"
 
 
+@pytest.mark.parametrize(
+    "name, magic", [("fig.svg", b"<?xml"), ("fig.pdf", b"%PDF-"), ("FIG.PNG", b"\x89PNG"), ("fig.png", b"\x89PNG")]
+)
+def test_plot_writes_the_format_its_name_asks_for_the_same_each_time(tmp_path, name, magic):
+    """A vector figure for a paper: the suffix picks the format; no date or random id in it."""
+    sol = tmp_path / "s.json"
+    main(["solve", CROSSING, "-o", str(sol)])
+    first, second = tmp_path / "a" / name, tmp_path / "b" / name
+    for fig in (first, second):
+        assert main(["plot", CROSSING, str(sol), "-o", str(fig)]) == 0
+    assert first.read_bytes().startswith(magic)
+    assert first.read_bytes() == second.read_bytes()
+    if name.endswith(".svg"):
+        text = first.read_text()
+        assert "red gives way" in text and "blue stands on" in text  # (the labels as text)
+
+
+@pytest.mark.parametrize(
+    "args, said",
+    [
+        (["plot", CROSSING, "-o", "{d}/fig.jpg"], "-o: must name a .png, .svg or .pdf file, not 'fig.jpg'"),
+        (["plot", CROSSING, "-o", "{d}/fig"], "-o: must name a .png, .svg or .pdf file, not 'fig'"),
+        (["simulate", CROSSING, "--plot", "{d}/run.gif"], "--plot: must name a .png, .svg or .pdf file"),
+        (["simulate", CROSSING, "--animate", "{d}/run.png"], "--animate: must name a .gif file, not 'run.png'"),
+        (["simulate", CROSSING, "--animate", "{d}/r.gif", "--plot", "{d}/x/../r.gif"], "--plot: must name a .png"),
+        (["simulate", CROSSING, "-o", "{d}/r.png", "--plot", "{d}/x/../r.png"], "--plot: names the same file as -o"),
+    ],
+)
+def test_an_output_of_the_wrong_kind_or_named_twice_is_refused_before_any_work(tmp_path, capsys, args, said):
+    d = tmp_path / "out"
+    assert main([a.format(d=d) for a in args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"comcore: error: {said}")
+    assert not d.exists()
+
+
 def test_plot_refuses_another_scenario_s_solution_but_draws_an_unresolved_one(tmp_path, capsys):
     ten = str(scenario_path("paper-ten-vessels"))
     sol = tmp_path / "ten.json"
@@ -285,8 +321,11 @@ def test_a_lone_vessel_s_simulation_has_no_closest_approach_and_its_json_is_stri
     _strict_json(capsys.readouterr().out)
 
 
-@pytest.mark.parametrize("args", [["--dt", "0"], ["--dt", "5"], ["--trigger-cells", "-1"]])
+@pytest.mark.parametrize(
+    "args", [["--dt", "0"], ["--dt", "5"], ["--dt", "1e-9"], ["--dt", "nan"], ["--trigger-cells", "-1"]]
+)
 def test_simulate_bad_options_exit_2(args, capsys):
+    """(``--dt 1e-9`` was a run of 10¹¹ steps: it never ended.)"""
     assert main(["simulate", CROSSING, *args]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1
 

@@ -27,6 +27,7 @@ from comcore.model.scenario import Scenario
 from comcore.planning.solver import METHODS
 from comcore.planning.validate import validate_plan
 from comcore.report import explain_encounter, summary_lines
+from comcore.viz.formats import ANIMATION_FORMATS, FIGURE_FORMATS, check_outputs
 
 __all__ = ["main"]
 
@@ -71,7 +72,7 @@ def _parser() -> argparse.ArgumentParser:
     sm.add_argument("--solution", metavar="FILE", help="fly this solution (offline) instead of replanning online")
     sm.add_argument("-o", "--out", metavar="TRACE.csv", help="write the trace: one row per vessel per sample")
     sm.add_argument("--animate", metavar="OUT.gif", help="write an animated GIF")
-    sm.add_argument("--plot", metavar="OUT.png", help="write a figure of the tracks flown")
+    sm.add_argument("--plot", metavar="OUT.png", help="write a figure of the tracks flown (.png, .svg or .pdf)")
     sm.add_argument(
         "--trigger-cells",
         type=float,
@@ -117,10 +118,10 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--no-peers", action="store_true", help="leave out the pymapf peers")
     b.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="per solver and instance (default 60)")
 
-    pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG")
+    pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG (or SVG, PDF)")
     pl.add_argument("scenario", metavar="SCENARIO")
     pl.add_argument("solution", nargs="?", metavar="SOLUTION")
-    pl.add_argument("-o", "--out", required=True, metavar="FIG.png")
+    pl.add_argument("-o", "--out", required=True, metavar="FIG.png", help="the figure: .png, .svg or .pdf")
     return p
 
 
@@ -243,6 +244,7 @@ _FOREIGN = ("missing", "unknown", "start", "goal", "jump", "off-grid", "land")
 def _plot(args: argparse.Namespace) -> int:
     from comcore.viz.figure import save_plan_figure
 
+    check_outputs({"-o": (args.out, FIGURE_FORMATS)})
     scenario = load_scenario(args.scenario)
     solution = None
     if args.solution:
@@ -261,12 +263,15 @@ def _simulate(args: argparse.Namespace) -> int:
     import json
 
     from comcore.sim.metrics import hulls_touched, summarise
-    from comcore.sim.simulator import SimConfig, simulate
+    from comcore.sim.simulator import MIN_DT_S, SimConfig, simulate
 
-    if not 0 < args.dt <= 1.0:
-        raise InputError("--dt", None, f"must be above 0 and at most 1 second, not {args.dt}")
+    if not MIN_DT_S <= args.dt <= 1.0:  # (a shorter step is a run of billions of samples: it would not end)
+        raise InputError("--dt", None, f"must be from {MIN_DT_S} to 1 second, not {args.dt}")
     if not 0 < args.trigger_cells <= 100:
         raise InputError("--trigger-cells", None, f"must be above 0 and at most 100, not {args.trigger_cells}")
+    check_outputs(
+        {"-o": (args.out, None), "--plot": (args.plot, FIGURE_FORMATS), "--animate": (args.animate, ANIMATION_FORMATS)}
+    )
     scenario = load_scenario(args.scenario)
     solution = read_solution(args.solution) if args.solution else None
     if solution is not None:
@@ -391,7 +396,8 @@ def _ais(args: argparse.Namespace) -> int:
         horizon_s=args.horizon,
         name=name,
     )
-    print(f"{len(reports)} position report(s) from {len({r.mmsi for r in reports})} vessel(s); at {sel.at}")
+    when = "each vessel's last report (the recordings carry no times)" if sel.at is None else sel.at
+    print(f"{len(reports)} position report(s) from {len({r.mmsi for r in reports})} vessel(s); at {when}")
     for what, n in sorted(skipped.items()):
         print(f"  skipped {n} {what}")
     for reason, mmsis in sorted(sel.dropped.items()):
@@ -399,7 +405,7 @@ def _ais(args: argparse.Namespace) -> int:
     if sel.course_from_heading:
         print(f"  no COG for {', '.join(sel.course_from_heading)}: the heading stands in for the course")
     if not scenario.vessels:
-        print(f"comcore: no vessel under way in the area at {sel.at}: nothing written", file=sys.stderr)
+        print(f"comcore: no vessel under way in the area at {when}: nothing written", file=sys.stderr)
         return EXIT_UNSOLVED
     doc = scenario_to_mapping(scenario)
     write_text_atomic(args.out, yaml.safe_dump(doc, sort_keys=False))

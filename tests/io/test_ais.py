@@ -176,3 +176,16 @@ def test_cli_ais_with_no_position_report_says_so_and_writes_nothing(tmp_path, ca
         err = capsys.readouterr().err.strip().splitlines()
         assert err == [f"comcore: no position report in {f} (1 unreadable rows skipped)"]
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_cli_ais_of_recordings_without_times_says_which_reports_it_took(tmp_path, capsys):
+    """The Aegean sample carries no times: the scene is of each vessel's last report, said so (not "at None")."""
+    out = tmp_path / "x.yaml"
+    assert main(["ais", str(AEGEAN), "--origin", "1,1", "--size", "5,5", "--cell", "10", "-o", str(out)]) == 1
+    said = capsys.readouterr()
+    assert "at each vessel's last report (the recordings carry no times)" in said.out
+    assert said.err.strip() == (
+        "comcore: no vessel under way in the area at each vessel's last report (the recordings carry no times): "
+        "nothing written"
+    )
+    assert "None" not in said.out + said.err and not out.exists()

@@ -59,10 +59,15 @@ SAFE_SPEED_LENGTHS = 3.0
 
 @dataclass(frozen=True)
 class SimConfig:
-    dt: float = 0.1  # s
+    dt: float = 0.1  # s, from MIN_DT_S to 1
     trigger_cells: float = 3.0  # the paper: COMCORE starts when two vessels are 3 cells (30 m) apart
     max_time_s: float | None = None
     safe_speed: bool = True  # the safe-speed reflex under the plan
+
+
+#: The shortest time step: a run is ``max_time / dt`` steps (1 ms: the paper's crossing is 470 000,
+#: a few seconds; a nanosecond would be 10¹¹, a run that never ends).
+MIN_DT_S = 0.001
 
 
 @dataclass(frozen=True)
@@ -111,6 +116,8 @@ def _cell_of(x: float, y: float, size: float) -> Cell:
 def simulate(scenario: Scenario, solution: Solution | None = None, config: SimConfig | None = None) -> SimResult:
     """Fly ``scenario``: offline along ``solution``'s paths, or online with COMCORE replans."""
     cfg = config or SimConfig()
+    if not MIN_DT_S <= cfg.dt <= 1.0:
+        raise ValueError(f"dt must be from {MIN_DT_S} to 1 second, not {cfg.dt}")
     grid = scenario.grid
     L = grid.cell_size
     vessels = {v.id: v for v in scenario.vessels}

@@ -15,12 +15,13 @@ from comcore.io.atomic import write_bytes_atomic
 from comcore.model.grid import Grid
 from comcore.model.scenario import Scenario
 from comcore.model.solution import Solution
+from comcore.viz.formats import figure_format
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-__all__ = ["draw_plan", "draw_water", "plan_figure", "save_plan_figure", "vessel_colours", "write_png"]
+__all__ = ["draw_plan", "draw_water", "plan_figure", "save_plan_figure", "vessel_colours", "write_figure", "write_png"]
 
 _PALETTE = (
     "tab:red",
@@ -323,14 +324,28 @@ def save_plan_figure(
     dpi: int = 130,
     before: bool = False,
 ) -> None:
-    """Draw and write a PNG atomically (headless: no pyplot, no display needed)."""
-    write_png(path, plan_figure(scenario, solution, title=title, before=before), dpi)
+    """Draw and write a PNG, SVG or PDF (by the suffix of ``path``) atomically (headless: no pyplot,
+    no display needed)."""
+    write_figure(path, plan_figure(scenario, solution, title=title, before=before), dpi)
 
 
 def write_png(path: str | Path, fig: Figure, dpi: int) -> None:
-    """``fig`` rendered as a PNG at ``dpi`` and written atomically (every figure comcore writes)."""
+    """``fig`` rendered as a PNG at ``dpi`` and written atomically (the figures of fixed names)."""
+    write_figure(path, fig, dpi, fmt="png")
+
+
+def write_figure(path: str | Path, fig: Figure, dpi: int, *, fmt: str | None = None) -> None:
+    """``fig`` rendered at ``dpi`` in ``fmt`` (default: by the suffix of ``path``, PNG, SVG or PDF:
+    :func:`~comcore.viz.formats.figure_format`) and written atomically (every figure comcore writes).
+    A vector figure carries no creation date and no random ids, so that one plan drawn twice is the
+    same file."""
+    import matplotlib
+
+    fmt = fmt or figure_format(path)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
+    metadata = {"png": None, "svg": {"Date": None}, "pdf": {"CreationDate": None}}[fmt]
+    with matplotlib.rc_context({"svg.hashsalt": "comcore"}):  # (the SVG's ids: not random)
+        fig.savefig(buf, format=fmt, dpi=dpi, metadata=metadata)
     write_bytes_atomic(path, buf.getvalue())
 
 

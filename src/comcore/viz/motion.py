@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from comcore.io.atomic import write_bytes_atomic
-from comcore.viz.figure import draw_water, mark_scale, plot_inches, vessel_colours, write_png
+from comcore.viz.figure import draw_water, mark_scale, plot_inches, vessel_colours, write_figure
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -37,8 +37,9 @@ def _centres(path: Any, L: float) -> tuple[list[float], list[float]]:
 
 
 def save_run_figure(path: str | Path, result: SimResult, *, dpi: int = 130) -> None:
-    """Tracks flown (solid), phase-1 plans (dashed), starts ●, goals +, replans marked ×."""
-    write_png(path, run_figure(result), dpi)
+    """Tracks flown (solid), phase-1 plans (dashed), starts ●, goals +, replans marked ×; a PNG, SVG
+    or PDF by the suffix of ``path``."""
+    write_figure(path, run_figure(result), dpi)
 
 
 def run_figure(result: SimResult) -> Figure:
