@@ -4,6 +4,8 @@ import math
 from collections import defaultdict
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from comcore.demo import scenario_path
 from comcore.io.scenario_file import load_scenario
@@ -124,3 +126,36 @@ def test_speed_sets_the_schedule(tmp_path):
     result = simulate(load_scenario(f), None, SimConfig())
     assert math.isclose(result.step_s, 10 / (0.85 * 2.0))
     assert result.arrival_s["a"] == pytest.approx(4 * result.step_s, abs=1.5)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(-50, 150), st.floats(-50, 150)), min_size=2, max_size=12),
+    st.lists(st.tuples(st.integers(0, 11), st.floats(-30, 30), st.floats(-30, 30)), max_size=30),
+    st.floats(1, 40),
+)
+def test_the_neighbours_of_a_vessel_hold_every_one_within_reach(positions, moves, side):
+    """``_Neighbours`` as the vessels move and leave: every vessel within ``side`` of one is among those
+    it gives, so the safe speed it feeds is the one every vessel at sea would give."""
+    from comcore.sim.kinematics import ShipState
+    from comcore.sim.simulator import _Neighbours
+
+    states = {f"v{k}": ShipState(x, y, 0.0, 1.0) for k, (x, y) in enumerate(positions)}
+    present = set(states)
+    near = _Neighbours(side, states, present)
+    for k, dx, dy in moves:
+        vid = f"v{k % len(positions)}"
+        if vid not in present:
+            continue
+        if dx > 25:  # (now and then one leaves)
+            present.discard(vid)
+            near.drop({vid})
+            continue
+        s = states[vid]
+        states[vid] = ShipState(s.x + dx, s.y + dy, 0.0, 1.0)
+        near.move(vid, states[vid])
+        for a in present:
+            got = near.around(states[a])
+            assert set(got) <= present and len(got) == len(set(got))
+            within = {b for b in present if math.hypot(states[b].x - states[a].x, states[b].y - states[a].y) < side}
+            assert within <= set(got)

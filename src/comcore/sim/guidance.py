@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 from comcore.model.conflict import Path
 
@@ -43,20 +44,34 @@ class TimedPlan:
         if k >= last:
             return self.length_m(), False
         i = int(k)
-        moves_done = sum(1 for a, b in zip(self.cells[:i], self.cells[1 : i + 1], strict=True) if a != b)
+        moves_done = self._moves_before[i]
         moving = self.cells[i + 1] != self.cells[i]
         return (moves_done + ((k - i) if moving else 0.0)) * self.cell_size, moving
 
+    @cached_property
+    def _moves_before(self) -> list[int]:
+        """How many of the steps before step ``i`` move (not holds), for every ``i``: ``due`` asks at
+        every sample, and counting them afresh each time made a run quadratic in the path's length."""
+        out, n = [0], 0
+        for a, b in zip(self.cells, self.cells[1:], strict=False):
+            n += a != b
+            out.append(n)
+        return out
+
     def waypoints(self) -> list[tuple[float, float]]:
-        """Cell centres in metres, holds removed."""
+        """Cell centres in metres, holds removed (a new list each call: the caller's to keep)."""
+        return list(self._waypoints)
+
+    @cached_property
+    def _waypoints(self) -> tuple[tuple[float, float], ...]:
         out: list[tuple[float, float]] = []
         for k, (x, y) in enumerate(self.cells):
             if k == 0 or self.cells[k - 1] != (x, y):
                 out.append(((x + 0.5) * self.cell_size, (y + 0.5) * self.cell_size))
-        return out
+        return tuple(out)
 
     def length_m(self) -> float:
-        return (len(self.waypoints()) - 1) * self.cell_size
+        return (len(self._waypoints) - 1) * self.cell_size
 
 
 @dataclass

@@ -32,7 +32,7 @@ longest phase-1 voyage, plus a minute) whether or not everyone has arrived.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
 from comcore.errors import ComcoreError
@@ -41,6 +41,7 @@ from comcore.model.geometry import Cell, Heading
 from comcore.model.scenario import AtGoal, Scenario
 from comcore.model.solution import Solution
 from comcore.model.vessel import Vessel
+from comcore.planning import compiled
 from comcore.planning.astar import plan_all
 from comcore.planning.solver import solve
 from comcore.sim.guidance import Guidance, TimedPlan
@@ -64,6 +65,12 @@ class SimConfig:
     max_time_s: float | None = None
     safe_speed: bool = True  # the safe-speed reflex under the plan
 
+
+#: An online run of this many vessels or more replans with the compiled loops (when installed): its
+#: replans are hundreds of solves (a fresh process, transit traffic: 30 vessels on 32 × 32, 60
+#: replans, 3.7 s in Python against 5.0 s with the loops' loading; 50, 99 replans, 15.0 against
+#: 7.8 s; 100 on 64 × 64, 255 replans, 52 against 26 s). The plans are the same either way.
+ONLINE_COMPILED_FROM = 40
 
 #: The shortest time step: a run is ``max_time / dt`` steps (1 ms: the paper's crossing is 470 000,
 #: a few seconds; a nanosecond would be 10¹¹, a run that never ends).
@@ -121,6 +128,8 @@ def simulate(scenario: Scenario, solution: Solution | None = None, config: SimCo
     grid = scenario.grid
     L = grid.cell_size
     vessels = {v.id: v for v in scenario.vessels}
+    if solution is None and len(vessels) >= ONLINE_COMPILED_FROM:
+        compiled.prefer()  # (the replans: many solves, where loading the compiled loops is soon won back)
     step_s = L / (SCHEDULE_SHARE * min(v.speed for v in scenario.vessels))
     phase1 = plan_all(grid, scenario.vessels)
     paths = dict(solution.paths) if solution is not None else dict(phase1)
@@ -138,6 +147,7 @@ def simulate(scenario: Scenario, solution: Solution | None = None, config: SimCo
     arrival: dict[str, float | None] = dict.fromkeys(vessels)
     distance = dict.fromkeys(vessels, 0.0)
     present = set(vessels)
+    near = _Neighbours(max(SAFE_SPEED_LENGTHS * v.length for v in vessels.values()), states, present)
     coordinated: set[tuple[str, str]] = set()
     samples: list[Sample] = []
     events: list[ReplanEvent] = []
@@ -182,7 +192,7 @@ def simulate(scenario: Scenario, solution: Solution | None = None, config: SimCo
                 continue
             v = vessels[vid]
             if cfg.safe_speed:
-                speed = min(speed, _safe_speed(vid, s, states, present, vessels))
+                speed = min(speed, _safe_speed(vid, s, states, near.around(s), vessels))
             nxt = advance(
                 s,
                 heading_cmd=s.heading if heading is None else heading,
@@ -192,21 +202,65 @@ def simulate(scenario: Scenario, solution: Solution | None = None, config: SimCo
             )
             distance[vid] += math.hypot(nxt.x - s.x, nxt.y - s.y)
             states[vid] = nxt
+            near.move(vid, nxt)
         if scenario.at_goal is AtGoal.LEAVE:
-            present -= {v for v in present if arrival[v] is not None and arrival[v] < t}
+            gone = {v for v in present if arrival[v] is not None and arrival[v] < t}
+            present -= gone
+            near.drop(gone)
     return SimResult(scenario, step_s, samples, events, phase1, plans, arrival, distance)
 
 
+class _Neighbours:
+    """The vessels at sea by squares of ``side`` metres, at least the longest safe-speed reach, kept
+    as they move: a vessel within reach of another is in one of the nine squares around hers. The
+    safe speed read every vessel at sea for each, a run quadratic in the fleet (100 vessels on
+    64 × 64 offline: 47 s, a third of it there); it reads those squares' (the same answer: the
+    vessels out of reach count for nothing, and the limit is a minimum, in any order)."""
+
+    def __init__(self, side: float, states: Mapping[str, ShipState], present: set[str]) -> None:
+        self.side = side
+        self.square: dict[str, tuple[int, int]] = {}
+        self.members: dict[tuple[int, int], set[str]] = {}
+        for vid in present:
+            key = self._key(states[vid])
+            self.square[vid] = key
+            self.members.setdefault(key, set()).add(vid)
+
+    def _key(self, s: ShipState) -> tuple[int, int]:
+        return math.floor(s.x / self.side), math.floor(s.y / self.side)
+
+    def move(self, vid: str, s: ShipState) -> None:
+        key, old = self._key(s), self.square[vid]
+        if key != old:
+            self.members[old].discard(vid)
+            self.members.setdefault(key, set()).add(vid)
+            self.square[vid] = key
+
+    def drop(self, gone: set[str]) -> None:
+        for vid in gone:
+            self.members[self.square.pop(vid)].discard(vid)
+
+    def around(self, s: ShipState) -> list[str]:
+        """The vessels in the nine squares around ``s``: every one within ``side`` of it, and some more."""
+        kx, ky = self._key(s)
+        out: list[str] = []
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                out.extend(self.members.get((kx + dx, ky + dy), ()))
+        return out
+
+
 def _safe_speed(
-    vid: str, s: ShipState, states: Mapping[str, ShipState], present: set[str], vessels: Mapping[str, Vessel]
+    vid: str, s: ShipState, states: Mapping[str, ShipState], nearby: Iterable[str], vessels: Mapping[str, Vessel]
 ) -> float:
     """The speed limit a vessel close ahead imposes: none beyond ``SAFE_SPEED_LENGTHS`` lengths,
     falling to zero at half of that (a last-resort reflex under the plan, Rules 6 and 8(e)).
     When each is ahead of the other, only the vessel with the later id yields, so two
-    vessels never wait for each other for ever."""
+    vessels never wait for each other for ever. ``nearby`` holds at least every vessel at sea
+    within that reach (:class:`_Neighbours`)."""
     reach = SAFE_SPEED_LENGTHS * vessels[vid].length
     limit = math.inf
-    for other in present:
+    for other in nearby:
         if other == vid:
             continue
         o = states[other]
