@@ -296,3 +296,24 @@ def test_the_search_limit_is_met_by_the_fleet_plan_of_a_larger_scene(monkeypatch
     assert solve(sc, max_expansions=10**7).paths == free.paths
     cut = solve(sc, max_expansions=50)
     assert not cut.solved and "search limit reached" in cut.unresolved[0].reason
+
+
+@pytest.mark.parametrize(
+    "grid, fleet, field, problem",
+    [
+        (Grid(5, 5), [("a", (7, 0), (1, 1))], "vessel 'a'.start", "[7, 0] is off the 5x5 grid"),
+        (Grid(5, 5), [("a", (0, 0), (1, -1))], "vessel 'a'.goal", "[1, -1] is off the 5x5 grid"),
+        (Grid(5, 5, 10.0, frozenset({(0, 0)})), [("a", (0, 0), (1, 1))], "vessel 'a'.start", "[0, 0] is on land"),
+        (Grid(5, 5, 10.0, frozenset({(1, 1)})), [("a", (0, 0), (1, 1))], "vessel 'a'.goal", "[1, 1] is on land"),
+        (Grid(5, 5), [("a", (0, 0), (1, 1)), ("a", (2, 2), (3, 3))], "vessel 'a'.id", "duplicate id 'a'"),
+        (Grid(5, 5), [("a", (0, 0), (1, 1)), ("b", (0, 0), (3, 3))], "vessel 'b'.start", "is also the start of 'a'"),
+    ],
+)
+def test_a_fleet_made_in_code_that_breaks_its_grid_is_named_not_planned(grid, fleet, field, problem):
+    """It used to end in "internal error: a conflict-free plan failed validation"."""
+    from comcore.errors import ScenarioError
+
+    sc = Scenario("made", grid, tuple(Vessel(i, s, g) for i, s, g in fleet))
+    with pytest.raises(ScenarioError) as info:
+        solve(sc)
+    assert info.value.source == "scenario 'made'" and info.value.field == field and problem in info.value.problem

@@ -26,7 +26,7 @@ from comcore.errors import ScenarioError
 from comcore.io.documents import read_document
 from comcore.model.geometry import Cell, Heading
 from comcore.model.grid import MAX_SIDE, Grid, cell_size_problem
-from comcore.model.scenario import AtGoal, Scenario
+from comcore.model.scenario import AtGoal, Scenario, fleet_problem
 from comcore.model.vessel import DEFAULT_LENGTH_M, DEFAULT_SPEED_MPS, DEFAULT_TURN_RATE_DPS, Vessel
 
 __all__ = ["load_scenario", "scenario_from_mapping", "scenario_to_mapping"]
@@ -122,7 +122,7 @@ def scenario_from_mapping(
     if not isinstance(raw_vessels, list) or not raw_vessels:
         raise ck.fail("vessels", "must be a non-empty list of vessels")
     vessels = [_vessel(ck, raw, f"vessels[{k}]", grid, frame) for k, raw in enumerate(raw_vessels)]
-    _check_fleet(ck, vessels)
+    _check_fleet(ck, grid, vessels)
     return Scenario(name=name, grid=grid, vessels=tuple(vessels), at_goal=at_goal, origin=origin)
 
 
@@ -229,20 +229,11 @@ def _positive(ck: _Checker, value: Any, field: str, high: float) -> float:
     return float(value)
 
 
-def _check_fleet(ck: _Checker, vessels: list[Vessel]) -> None:
-    ids: dict[str, int] = {}
-    starts: dict[Cell, int] = {}
-    for k, v in enumerate(vessels):
-        if v.id in ids:
-            raise ck.fail(f"vessels[{k}].id", f"duplicate id {v.id!r} (also vessels[{ids[v.id]}])")
-        ids[v.id] = k
-        if v.start in starts:
-            other = vessels[starts[v.start]].id
-            raise ck.fail(
-                f"vessels[{k}].start",
-                f"{list(v.start)} is also the start of {other!r}: two vessels cannot start in one cell",
-            )
-        starts[v.start] = k
+def _check_fleet(ck: _Checker, grid: Grid, vessels: list[Vessel]) -> None:
+    problem = fleet_problem(grid, vessels)
+    if problem is not None:
+        k, key, text = problem
+        raise ck.fail(f"vessels[{k}].{key}", text)
 
 
 def scenario_to_mapping(scenario: Scenario) -> dict[str, Any]:

@@ -22,9 +22,9 @@ from __future__ import annotations
 
 import time
 
-from comcore.errors import ComcoreError
+from comcore.errors import ComcoreError, ScenarioError
 from comcore.model.conflict import Path
-from comcore.model.scenario import Scenario
+from comcore.model.scenario import Scenario, fleet_problem
 from comcore.model.solution import Node, Solution, Status, Unresolved
 from comcore.planning import compiled, path_arrays
 from comcore.planning.astar import PathFinder, plan_all
@@ -71,12 +71,20 @@ def solve(
     It is counted in expansions, not seconds, so a limited solve stays deterministic; about
     100 000 expansions a second on this kind of machine (docs/bench.md).
 
+    A fleet that breaks the rules of its grid (:func:`~comcore.model.scenario.fleet_problem`: a start
+    or goal off the grid or on land, an id or a start used twice) raises
+    :class:`~comcore.errors.ScenarioError` naming the vessel.
+
     Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`). The
     loops run compiled once they are wanted (:func:`comcore.planning.compiled.consider`: a large
     fleet, or a process that solves many); the plans are the same either way.
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
+    broken = fleet_problem(scenario.grid, scenario.vessels)
+    if broken is not None:  # (a scenario made in code: a file's was checked as it was read)
+        k, key, problem = broken
+        raise ScenarioError(f"scenario {scenario.name!r}", f"vessel {scenario.vessels[k].id!r}.{key}", problem)
     compiled.consider(len(scenario.vessels))
     with collector_paused(), path_arrays.kept():
         return _solve(scenario, method, path_finder, max_iterations, max_expansions)
