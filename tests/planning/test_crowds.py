@@ -89,7 +89,9 @@ def test_a_fleet_plan_not_found_sends_the_problem_back_to_the_last_resorts(small
 
 def test_a_breach_no_replan_mends_after_the_fleet_plan_is_reported_not_unresolved(small_budgets, monkeypatch):
     """Past the fleet plan, a breach whose vessels have no plan at all (here: no replan ever succeeds
-    once last resorts are allowed) leaves the fleet plan as it is, safe, with the breach reported."""
+    once last resorts are allowed) leaves the fleet plan as it is, safe, with the breach reported.
+    (Without the rounds of mending after it, step 4, which replan without last resorts.)"""
+    monkeypatch.setattr(repair, "MENDING_ROUNDS", 0)
     real = repair._replan_one
 
     def replan_one(*args, last_resort, **kw):

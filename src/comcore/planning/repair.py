@@ -31,14 +31,22 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    either vessel mends leaves both as they are (certified, the breach reported), as
    long as the plan is safe.
 
+4. **Mending rounds**: when the list ends with breaches, it goes over the fleet once more (a new
+   watch, every vessel uncertified), each breach's vessels replanned as in step 2 but with no paper
+   manoeuvre and no last resort, a breach no replan mends kept; the round is kept only if the plan
+   then has fewer departures, else the plan before it is restored. At most :data:`MENDING_ROUNDS`.
+   A vessel certified early was planned around the others' plans as they were then: transit traffic
+   (160 scenes of 20–100 vessels) 65 → 35 departures, random 229 → 177, harbours 2 396 → 2 009
+   (docs/colregs.md, step 4).
+
 Termination: step 1 runs at most ``max_iterations`` times. A certified vessel's
 plan never changes again (until step 3), and two certified vessels never have a
 problem (the later one was planned around the earlier), so every problem involves
 an uncertified vessel and every successful step 2 certifies one: at most one per
 vessel. Step 3 runs at most once, with at most ``min(n + 1, FLEET_ORDERS)`` orders of
 ``n`` bounded searches, and after it every vessel is certified at most once more (by step 2, or
-with a breach kept). The whole loop is therefore bounded by
-``max_iterations + 2n + 2`` nodes.
+with a breach kept), and so again in each mending round. The whole loop is therefore bounded by
+``max_iterations + (2 + MENDING_ROUNDS) n + 2`` nodes.
 """
 
 from __future__ import annotations
@@ -81,6 +89,9 @@ SOFT_BUDGET = 20_000
 #: reached the fleet plan only past its last resorts, ended unresolved after 796 s); with 8 it
 #: ends after 54 s, with the same answer.
 FLEET_ORDERS = 8
+#: Rounds of mending a finished plan's breaches (step 4): each goes over the fleet once more, every
+#: vessel uncertified, and is kept only if the plan then departs from the rules fewer times.
+MENDING_ROUNDS = 2
 
 
 @dataclass
@@ -198,20 +209,35 @@ def repair(
     splices_used = 0
     prioritised_done = fleet_planned = False
     bound = max_iterations + len(vessels) + 2
+    mending = 0  # the rounds of mending a safe plan's breaches begun (step 4)
+    kept: _Kept | None = None  # the plan before the round under way, and its departures
     while len(nodes) < bound:
         problem = watch.earliest(certified)
         if problem is None:
+            if kept is not None and len(found := _departures(watch)) >= len(kept.departures):
+                _revert(kept, paths, index, nodes, encounters)  # (the round mended nothing on the whole)
+                return _finished(paths, nodes, encounters, kept.departures)
+            if mending < MENDING_ROUNDS and certified and (found := _departures(watch)):
+                kept = _Kept(dict(paths), len(nodes), len(encounters), found)
+                mending += 1
+                watch = ProblemWatch(index)  # every pair's breaches again, every vessel uncertified
+                certified = set()
+                bound += len(vessels)  # (each vessel certified once more at most)
+                continue
             break
         local = None
-        if splices_used < max_iterations and not (set(problem.vessels) & certified):
+        # (In a round of mending, step 4, no paper manoeuvre: it could bring a conflict back.)
+        if not mending and splices_used < max_iterations and not (set(problem.vessels) & certified):
             local = _paper_manoeuvre(scenario, vessels, paths, problem, certified, index, watch)
         if local is not None:
             splices_used += 1  # the manoeuvre is already applied
             _record(nodes, encounters, problem, local.encounter, local.splices)
             continue
         # Last resorts only once the fleet has been planned afresh (below): where a vessel has
-        # neither a compliant nor a soft plan, the crowd is past mending vessel by vessel.
-        replanned = _replan_one(scenario, vessels, paths, problem, certified, index, work, last_resort=prioritised_done)
+        # neither a compliant nor a soft plan, the crowd is past mending vessel by vessel. None in a
+        # round of mending: her plan keeps every rule or has fewest breaches, or she keeps hers.
+        last_resort = prioritised_done and not mending
+        replanned = _replan_one(scenario, vessels, paths, problem, certified, index, work, last_resort=last_resort)
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
@@ -221,6 +247,11 @@ def repair(
             continue
         if work.out:
             return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
+        if mending and problem.conflict is None:
+            # A round of mending: the plan is safe (every change replans a vessel against the whole
+            # fleet), so its problems are breaches; one no replan mends is kept.
+            certified.update(problem.vessels)
+            continue
         if prioritised_done:
             if problem.conflict is None and earliest_conflict(paths, scenario.at_goal) is None:
                 certified.update(problem.vessels)  # a safe plan whose breach no search avoids: reported
@@ -248,10 +279,30 @@ def repair(
         problem = watch.earliest(certified)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
-    nodes.append(Node(len(nodes)))
     # With no vessel certified, every pair's problems were eligible and the watch found none: nothing to report.
-    departures = _departures(watch) if certified else []
+    return _finished(paths, nodes, encounters, _departures(watch) if certified else [])
+
+
+def _finished(paths, nodes, encounters, departures) -> Outcome:  # type: ignore[no-untyped-def]
+    nodes.append(Node(len(nodes)))
     return Outcome(paths, nodes, encounters, [], departures)
+
+
+@dataclass
+class _Kept:
+    """The plan before a round of mending began: the paths, how many nodes and encounters it had, its departures."""
+
+    paths: dict[str, Path]
+    nodes: int
+    encounters: int
+    departures: list[Departure]
+
+
+def _revert(kept: _Kept, paths, index: FleetIndex, nodes, encounters) -> None:  # type: ignore[no-untyped-def]
+    """Back to the plan ``kept`` (the index too), its nodes and encounters as they were."""
+    back = tuple(Splice(v, 0, paths[v], kept.paths[v]) for v in sorted(paths) if paths[v] != kept.paths[v])
+    _apply(back, paths, index, None)
+    del nodes[kept.nodes :], encounters[kept.encounters :]
 
 
 def _no_order(work: Work) -> str:
