@@ -32,6 +32,8 @@ from comcore.viz.formats import ANIMATION_FORMATS, FIGURE_FORMATS, check_outputs
 __all__ = ["main"]
 
 EXIT_OK, EXIT_UNSOLVED, EXIT_BAD_INPUT = 0, 1, 2
+#: (each round is bounded by the fleet; past a few they mend nothing more: docs/colregs.md, step 4)
+MAX_MENDING_ROUNDS = 10
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -50,6 +52,13 @@ def _parser() -> argparse.ArgumentParser:
         metavar="N",
         help="bound on the work of conflict resolution: space-time search expansions in all "
         "(about 100 000 a second); past it the plan is reported unresolved (exit 1)",
+    )
+    s.add_argument(
+        "--mending-rounds",
+        type=int,
+        metavar="N",
+        help="rounds of mending a finished plan's Rule 2(b) departures (default 2; 0: none, quicker in "
+        "dense traffic, more departures)",
     )
     s.add_argument(
         "--method",
@@ -145,13 +154,19 @@ def _solve(args: argparse.Namespace) -> int:
         raise InputError("--max-iterations", None, "must be a non-negative integer")
     if args.max_expansions is not None and args.max_expansions <= 0:
         raise InputError("--max-expansions", None, f"must be a positive integer, not {args.max_expansions}")
+    if args.mending_rounds is not None and not 0 <= args.mending_rounds <= MAX_MENDING_ROUNDS:
+        raise InputError("--mending-rounds", None, f"must be from 0 to {MAX_MENDING_ROUNDS}, not {args.mending_rounds}")
     scenarios = [load_scenario(p) for p in args.scenarios]  # all checked before anything is written
     targets = _targets(args.out, scenarios)
     code = EXIT_OK
     for scenario in scenarios:
         try:
             solution = solve(
-                scenario, method=args.method, max_iterations=args.max_iterations, max_expansions=args.max_expansions
+                scenario,
+                method=args.method,
+                max_iterations=args.max_iterations,
+                max_expansions=args.max_expansions,
+                mending_rounds=args.mending_rounds,
             )
         except NoPathError as exc:
             print(f"comcore: {scenario.name}: unsolvable: {exc}", file=sys.stderr)

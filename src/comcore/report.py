@@ -115,4 +115,6 @@ def explain_encounter(e: Encounter) -> str:
     if e.type == "crossing" and e.stand_on not in added:
         lines.append(f"{e.stand_on}, stand-on under Rule 17, keeps her course and speed")
     what = "" if e.conflict == "vertex" else f" ({e.conflict})"
+    if e.mending:
+        what += f", mending round {e.mending} over the finished plan"
     return f"{at}{what}: " + "; ".join(lines)

@@ -57,6 +57,8 @@ _ENCOUNTER = {"time": 1, "cell": [0, 0], "vessels": ["a", "b"], "type": "crossin
     [
         ("encounters", [_ENCOUNTER | {"steps_added": [1]}], "encounters[0]"),
         ("encounters", [_ENCOUNTER | {"cell": [0.5, 1]}], "encounters[0]"),
+        ("encounters", [_ENCOUNTER | {"mending": -1}], "encounters[0]"),
+        ("encounters", [_ENCOUNTER | {"mending": "1"}], "encounters[0]"),
         ("departures", [{"time": 1, "vessels": ["a", "b"], "type": "crossing", "rules": "2(b)"}], "departures[0]"),
         ("unresolved", [_ENCOUNTER | {"cell": [0]}], "unresolved[0]"),
         ("unresolved", {"a": 1}, "unresolved"),

@@ -65,3 +65,48 @@ def test_a_round_under_a_work_limit_counts_its_searches(monkeypatch, rounds):
     assert solve(sc, max_expansions=10**9).paths == free.paths
     short = solve(sc, max_expansions=150_000)
     assert short.status == "unresolved" and short.unresolved[0].reason.startswith(repair.SEARCH_LIMIT)
+
+
+def test_the_rounds_replans_are_said_to_be_theirs_in_the_file_the_words_and_the_figure(tmp_path):
+    from comcore.io.solution_file import read_solution, write_solution
+    from comcore.report import explain_encounter
+    from comcore.viz.figure import _encounter_label
+
+    sc = SCENES[-2]
+    sol = solve(sc)
+    rounds = [e for e in sol.encounters if e.mending]
+    assert rounds and {e.mending for e in rounds} <= set(range(1, ROUNDS + 1))
+    assert all(e.mending == 0 for e in sol.encounters[: len(sol.encounters) - len(rounds)])  # (the rounds come last)
+    write_solution(sol, tmp_path / "s.json")
+    back = read_solution(tmp_path / "s.json")
+    assert back.encounters == sol.encounters
+    assert all("mending" not in e.to_dict() for e in sol.encounters if not e.mending)  # (the file as before)
+    e = rounds[0]
+    assert f", mending round {e.mending} over the finished plan: " in explain_encounter(e)
+    assert _encounter_label(1, e).endswith(f"(mending {e.mending})")
+
+
+def test_the_rounds_can_be_turned_off_from_the_command_line(tmp_path, capsys):
+    import json
+
+    import yaml
+
+    from comcore.cli import main
+    from comcore.io.scenario_file import scenario_to_mapping
+
+    sc = SCENES[-2]
+    f = tmp_path / "harbour.yaml"
+    f.write_text(yaml.safe_dump(scenario_to_mapping(sc)))
+    plans = {}
+    for rounds in ("0", "2"):
+        out = tmp_path / f"r{rounds}.json"
+        assert main(["solve", str(f), "--mending-rounds", rounds, "-o", str(out)]) == 0
+        plans[rounds] = json.loads(out.read_text())
+    assert plans["0"]["paths"] == {v: [list(c) for c in p] for v, p in solve(sc, mending_rounds=0).paths.items()}
+    assert len(plans["0"]["departures"]) == 8 and plans["2"]["departures"] == []
+    capsys.readouterr()
+    assert main(["solve", str(f), "--mending-rounds", "-1", "-o", str(tmp_path / "x.json")]) == 2
+    assert capsys.readouterr().err.strip() == "comcore: error: --mending-rounds: must be from 0 to 10, not -1"
+    assert not (tmp_path / "x.json").exists()
+    with pytest.raises(ValueError, match="mending_rounds must be a whole number from 0"):
+        solve(sc, mending_rounds=-1)

@@ -156,7 +156,14 @@ def _encounter(e: dict[str, Any]) -> Encounter:
         steps_added=tuple((str(v), int(n)) for v, n in (e.get("steps_added") or {}).items()),
         holds=tuple((str(v), tuple(int(t) for t in ts)) for v, ts in (e.get("holds") or {}).items()),
         actions=tuple((str(v), str(a)) for v, a in (e.get("actions") or {}).items()),
+        mending=_round(e.get("mending", 0)),
     )
+
+
+def _round(n: Any) -> int:
+    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+        raise ValueError("mending is a round number")
+    return n
 
 
 def _departure(d: dict[str, Any]) -> Departure:

@@ -54,6 +54,9 @@ class Encounter:
     steps_added: tuple[tuple[str, int], ...] = ()  # per vessel whose path changed
     holds: tuple[tuple[str, tuple[int, ...]], ...] = ()  # steps each vessel holds (slows down)
     actions: tuple[tuple[str, str], ...] = ()  # per changed vessel, her first deviation: starboard | port | slow-down
+    #: 0: found by the solution list's first pass; ``k``: in its ``k``-th round of mending a finished
+    #: plan's breaches (step 4, docs/colregs.md). In the file only when not 0.
+    mending: int = 0
 
     @property
     def fleet_replan(self) -> bool:
@@ -75,7 +78,7 @@ class Encounter:
             "steps_added": dict(self.steps_added),
             "holds": {v: list(ts) for v, ts in self.holds},
             "actions": dict(self.actions),
-        }
+        } | ({"mending": self.mending} if self.mending else {})
 
 
 @dataclass(frozen=True)

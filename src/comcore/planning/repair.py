@@ -53,7 +53,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from contextlib import nullcontext
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import compress
 from operator import ne
 from typing import Any
@@ -175,6 +175,7 @@ def repair(
     max_expansions: int | None = None,
     *,
     compiled_searches: bool = False,
+    mending_rounds: int | None = None,
 ) -> Outcome:
     """Run the extended solution list from the phase-1 paths; its searches may spend at most
     ``max_expansions`` expansions in all (``None``: no limit), else the plan is left unresolved.
@@ -209,7 +210,8 @@ def repair(
     splices_used = 0
     prioritised_done = fleet_planned = False
     bound = max_iterations + len(vessels) + 2
-    mending = 0  # the rounds of mending a safe plan's breaches begun (step 4)
+    mending = 0  # the rounds of mending a safe plan's breaches begun (step 4), at most `rounds`
+    rounds = MENDING_ROUNDS if mending_rounds is None else mending_rounds
     kept: _Kept | None = None  # the plan before the round under way, and its departures
     while len(nodes) < bound:
         problem = watch.earliest(certified)
@@ -217,7 +219,7 @@ def repair(
             if kept is not None and len(found := _departures(watch)) >= len(kept.departures):
                 _revert(kept, paths, index, nodes, encounters)  # (the round mended nothing on the whole)
                 return _finished(paths, nodes, encounters, kept.departures)
-            if mending < MENDING_ROUNDS and certified and (found := _departures(watch)):
+            if mending < rounds and certified and (found := _departures(watch)):
                 kept = _Kept(dict(paths), len(nodes), len(encounters), found)
                 mending += 1
                 watch = ProblemWatch(index)  # every pair's breaches again, every vessel uncertified
@@ -243,7 +245,7 @@ def repair(
             certified.add(vid)
             splice = Splice(vid, 0, paths[vid], new_path)
             _apply((splice,), paths, index, watch)
-            _record(nodes, encounters, problem, encounter, (splice,))
+            _record(nodes, encounters, problem, replace(encounter, mending=mending), (splice,))
             continue
         if work.out:
             return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))

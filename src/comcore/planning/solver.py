@@ -57,6 +57,7 @@ def solve(
     path_finder: PathFinder | None = None,
     max_iterations: int | None = None,
     max_expansions: int | None = None,
+    mending_rounds: int | None = None,
 ) -> Solution:
     """Plan the fleet of ``scenario``: phase 1, then the solution list.
 
@@ -75,19 +76,26 @@ def solve(
     or goal off the grid or on land, an id or a start used twice) raises
     :class:`~comcore.errors.ScenarioError` naming the vessel.
 
+    ``mending_rounds`` (default :data:`~comcore.planning.repair.MENDING_ROUNDS`, 2) bounds the rounds
+    of mending a finished plan's breaches (docs/colregs.md, step 4); 0: none, the plans of
+    before session 24, quicker in dense traffic (100 vessels on 32 × 32 under ``stay``: about a
+    quarter) for more Rule 2(b) departures (13 against 5 there).
+
     Python's cycle collector is paused meanwhile (:mod:`~comcore.planning.collector`). The
     loops run compiled once they are wanted (:func:`comcore.planning.compiled.consider`: a large
     fleet, or a process that solves many); the plans are the same either way.
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
+    if mending_rounds is not None and (isinstance(mending_rounds, bool) or mending_rounds < 0):
+        raise ValueError(f"mending_rounds must be a whole number from 0, not {mending_rounds!r}")
     broken = fleet_problem(scenario.grid, scenario.vessels)
     if broken is not None:  # (a scenario made in code: a file's was checked as it was read)
         k, key, problem = broken
         raise ScenarioError(f"scenario {scenario.name!r}", f"vessel {scenario.vessels[k].id!r}.{key}", problem)
     compiled.consider(len(scenario.vessels))
     with collector_paused(), path_arrays.kept():
-        return _solve(scenario, method, path_finder, max_iterations, max_expansions)
+        return _solve(scenario, method, path_finder, max_iterations, max_expansions, mending_rounds)
 
 
 def _solve(
@@ -96,6 +104,7 @@ def _solve(
     path_finder: PathFinder | None,
     max_iterations: int | None,
     max_expansions: int | None = None,
+    mending_rounds: int | None = None,
 ) -> Solution:
     t0 = time.perf_counter()
     initial = plan_all(scenario.grid, scenario.vessels, path_finder)
@@ -105,7 +114,14 @@ def _solve(
         loops = compiled.on()
         whole = loops and len(scenario.vessels) >= COMPILED_FROM
         with compiled.within(whole):  # (a pair's solution list in Python, but its searches compiled)
-            out = repair(scenario, initial, bound, max_expansions, compiled_searches=loops and not whole)
+            out = repair(
+                scenario,
+                initial,
+                bound,
+                max_expansions,
+                compiled_searches=loops and not whole,
+                mending_rounds=mending_rounds,
+            )
         t2 = time.perf_counter()
         return _finish(
             scenario,

@@ -281,9 +281,10 @@ def mark_scale(ax: Axes, g: Grid) -> float:
 def _encounter_label(k: int, e: Any) -> str:
     if e.fleet_replan:
         return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}\nfleet replanned ({len(e.steps_added)} vessels)"
+    mending = f"\n(mending {e.mending})" if e.mending else ""  # (step 4: a round over the finished plan)
     if e.type == "crossing":
-        return f"{k}: crossing t={e.time}\n{e.give_way} gives way\n{e.stand_on} stands on"
-    return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}"
+        return f"{k}: crossing t={e.time}\n{e.give_way} gives way\n{e.stand_on} stands on{mending}"
+    return f"{k}: {e.type} t={e.time}\n{' & '.join(e.vessels)}{mending}"
 
 
 def _draw_conflicts(ax: Axes, scenario: Scenario, solution: Solution, L: float) -> None:
