@@ -46,7 +46,7 @@ def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
 
     monkeypatch.setattr(bench_run, "instances", tiny)
     rows = bench_run.run_bench(tmp_path, quick=True, time_limit=20, echo=lambda _: None)
-    assert {r["solver"] for r in rows} == {"comcore", "lacam", "pibt", "cbs", "wcbs"}
+    assert {r["solver"] for r in rows} == {"comcore", "comcore-unmended", "lacam", "pibt", "cbs", "wcbs"}
     ours = [r for r in rows if r["solver"] == "comcore"]
     assert all(r["solved"] and r["peak_mb"] > 0 and r["phase1_s"] >= 0 for r in ours)
     from comcore.planning.solver import solve
@@ -95,6 +95,14 @@ def test_targets_are_worked_out_from_the_rows():
     rows += [{**_row("open", "comcore", 1000, 4.2), "side": 256}, big]
     verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
     assert verdicts["100 vessels, empty 32×32, random, stay"] == "not met"
+    rows.append(_row("peers", bench_run.UNMENDED, 100, 0.045))  # (the same solve without the mending rounds)
+    said = {t.split(":")[0]: (m, v) for t, m, v in bench_run.targets(rows)}["100 vessels, empty 32×32, random, stay"]
+    assert said == (
+        "comcore 60.0 ms, lacam 400.0 ms: 0.15 × lacam (without the mending rounds, comcore-unmended: 45.0 ms, "
+        "0.11 ×, met)",
+        "not met",
+    )
+    rows.pop()
     assert verdicts["1000 vessels on 256×256 open water"] == "met on random traffic, not on transit"
     big.update(solved=True, total_s=4.9)
     verdicts = {t.split(":")[0]: v for t, _, v in bench_run.targets(rows)}
@@ -168,10 +176,11 @@ def test_a_failed_run_is_not_repeated_nor_kept(monkeypatch):
 def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(monkeypatch):
     """The machine's speed drifts: a ratio of two solvers is read off rounds timed in turn."""
     calls = []
-    times = {"comcore": [0.3, 0.1, 0.2, 0.4], "lacam": [2.0, 1.5, 3.0], "pibt": [9.0], "cbs": [None]}
+    times = {"comcore": [0.3, 0.1, 0.2, 0.4], "comcore-unmended": [0.2, 0.3, 0.1], "lacam": [2.0, 1.5, 3.0]}
+    times |= {"pibt": [9.0], "cbs": [None]}
 
     def fake(target, args, limit):
-        name = "comcore" if target is bench_run._ours else args[0]
+        name = ("comcore" if args[1] is None else bench_run.UNMENDED) if target is bench_run._ours else args[0]
         k = sum(1 for c in calls if c == name)
         calls.append(name)
         t = times[name][k]
@@ -179,12 +188,14 @@ def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(m
 
     monkeypatch.setattr(bench_run, "_in_child", fake)
     inst = bench_run.Instance("peers", "random-8-n4", bench_run._random_stay(1, 8, 4), 4, 8, 0.0, peers=True)
-    best = bench_run._in_turns(inst, ("comcore", "lacam", "pibt", "cbs"), 60)
-    assert calls[:4] == ["comcore", "lacam", "pibt", "cbs"] and calls[4:6] == ["comcore", "lacam"]
+    best = bench_run._in_turns(inst, ("comcore", "comcore-unmended", "lacam", "pibt", "cbs"), 60)
+    assert calls[:5] == ["comcore", "comcore-unmended", "lacam", "pibt", "cbs"]
+    assert calls[5:8] == ["comcore", "comcore-unmended", "lacam"]
+    assert best["comcore-unmended"]["total_s"] == 0.1
     assert calls.count("pibt") == 1  # over ROUND_AGAIN_S: not timed again
     assert calls.count("cbs") == 1  # failed: not run again
     assert best["comcore"]["total_s"] == 0.1 and best["lacam"]["total_s"] == 1.5
-    assert not best["cbs"]["solved"] and list(best) == ["comcore", "lacam", "pibt", "cbs"]
+    assert not best["cbs"]["solved"] and list(best) == ["comcore", "comcore-unmended", "lacam", "pibt", "cbs"]
     one = bench_run._in_turns(inst, ("comcore",), 60)  # no peers: one round
     assert one["comcore"]["round"] == 3
 

@@ -174,13 +174,19 @@ def instances(quick: bool) -> Iterator[Instance]:
 TRACED_UNDER_S = 30.0
 
 
-def _ours(sc: Scenario, queue: Any) -> None:
+#: The peers suite also times comcore without its rounds of mending a finished plan's breaches
+#: (``solve(mending_rounds=0)``, docs/colregs.md step 4): the plans of before session 24, which
+#: the issue's target was first met with; the rounds cost dense traffic about a quarter.
+UNMENDED = "comcore-unmended"
+
+
+def _ours(sc: Scenario, rounds: int | None, queue: Any) -> None:
     from comcore.errors import NoPathError
     from comcore.planning.solver import solve
     from comcore.planning.validate import validate_plan
 
     try:
-        total, sol = best_of(lambda: solve(sc))
+        total, sol = best_of(lambda: solve(sc, mending_rounds=rounds))
     except NoPathError as exc:
         queue.put({"solved": False, "note": f"no path: {exc}"})
         return
@@ -201,7 +207,7 @@ def _ours(sc: Scenario, queue: Any) -> None:
     queue.put({**row, "more": traced})  # the timing is safe even if the traced run below is stopped
     if traced:
         tracemalloc.start()
-        solve(sc)
+        solve(sc, mending_rounds=rounds)
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         queue.put(row)
@@ -277,7 +283,7 @@ def run_bench(
             "side": inst.side,
             "land": inst.land,
         }
-        solvers = ("comcore", *peer_names) if inst.peers else ("comcore",)
+        solvers = ("comcore", UNMENDED, *peer_names) if inst.peers else ("comcore",)
         for name, result in _in_turns(inst, solvers, time_limit).items():
             rows.append({**base, "solver": name, **result})
             echo(_line(rows[-1]))
@@ -311,8 +317,8 @@ def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[st
             kept = best.get(name)
             if kept is not None and not (kept.get("solved") and kept["total_s"] < ROUND_AGAIN_S):
                 continue
-            if name == "comcore":
-                result = _in_child(_ours, (sc,), limit)
+            if name in ("comcore", UNMENDED):
+                result = _in_child(_ours, (sc, 0 if name == UNMENDED else None), limit)
             else:
                 result = _in_child(_peer, (name, sc, limit), limit)
             if kept is None or (result.get("solved") and result["total_s"] < kept["total_s"]):
@@ -362,6 +368,16 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
         if t_ours is not None and t_lacam is not None:
             measured = f"comcore {_ms(t_ours)} ms, lacam {_ms(t_lacam)} ms: {t_ours / t_lacam:.2f} × lacam"
             verdict = "met" if t_ours <= t_lacam / 8 else "not met"
+            bare = time_of(
+                next(
+                    (r for r in rows if r["solver"] == UNMENDED and r["suite"] == "peers" and r["vessels"] == 100), None
+                )
+            )
+            if bare is not None:
+                measured += (
+                    f" (without the mending rounds, {UNMENDED}: {_ms(bare)} ms, {bare / t_lacam:.2f} ×, "
+                    f"{'met' if bare <= t_lacam / 8 else 'not met'})"
+                )
         else:
             measured = f"comcore {_ms(t_ours)} ms, lacam {_ms(t_lacam)} ms"
             verdict = "not measured" if t_ours is not None else "not met"
@@ -480,6 +496,8 @@ def _markdown(rows: list[dict[str, Any]]) -> str:
         "vessels may wait anywhere, reverse, and have no heading, and their plans know nothing of COLREGs.",
         "Every peer plan is checked by comcore's validator: *conflict-free* is safety (no shared cell, no",
         "swap); *motion-valid* also requires comcore's motion rule (no reversal, holds reported).",
+        f"On the peers instances, *{UNMENDED}* is comcore without its rounds of mending a finished plan's",
+        "breaches (`solve --mending-rounds 0`): quicker in dense traffic, with more Rule 2(b) departures.",
         "",
         "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
         " Rule 2(b) departures | path cells | peak MB | conflict-free | motion-valid | note |",
@@ -539,6 +557,7 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     left.set_title("comcore, transit traffic (and random traffic)", fontsize=10)
     styles = {
         "comcore": ("o-", "black"),
+        UNMENDED: ("o:", "tab:gray"),
         "lacam": ("^--", "tab:red"),
         "pibt": ("v--", "tab:orange"),
         "cbs": ("s--", "tab:purple"),
