@@ -216,17 +216,18 @@ def repair(
     while len(nodes) < bound:
         problem = watch.earliest(certified)
         if problem is None:
-            if kept is not None and len(found := _departures(watch)) >= len(kept.departures):
-                _revert(kept, paths, index, nodes, encounters)  # (the round mended nothing on the whole)
-                return _finished(paths, nodes, encounters, kept.departures)
-            if mending < rounds and certified and (found := _departures(watch)):
+            # With no vessel certified, every pair's problems were eligible and the watch found none.
+            found = _departures(watch) if certified else []
+            if kept is not None and len(found) >= len(kept.departures):
+                return _reverted(kept, paths, index, nodes, encounters)  # (the round mended nothing on the whole)
+            if mending < rounds and found:
                 kept = _Kept(dict(paths), len(nodes), len(encounters), found)
                 mending += 1
                 watch = ProblemWatch(index)  # every pair's breaches again, every vessel uncertified
                 certified = set()
                 bound += len(vessels)  # (each vessel certified once more at most)
                 continue
-            break
+            return _finished(paths, nodes, encounters, found)
         local = None
         # (In a round of mending, step 4, no paper manoeuvre: it could bring a conflict back.)
         if not mending and splices_used < max_iterations and not (set(problem.vessels) & certified):
@@ -245,7 +246,9 @@ def repair(
             certified.add(vid)
             splice = Splice(vid, 0, paths[vid], new_path)
             _apply((splice,), paths, index, watch)
-            _record(nodes, encounters, problem, replace(encounter, mending=mending), (splice,))
+            _record(
+                nodes, encounters, problem, replace(encounter, mending=mending) if mending else encounter, (splice,)
+            )
             continue
         if work.out:
             return _give_up(scenario, paths, nodes, encounters, problem, _spent(work))
@@ -281,8 +284,10 @@ def repair(
         problem = watch.earliest(certified)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
-    # With no vessel certified, every pair's problems were eligible and the watch found none: nothing to report.
-    return _finished(paths, nodes, encounters, _departures(watch) if certified else [])
+    found = _departures(watch) if certified else []
+    if kept is not None and len(found) >= len(kept.departures):  # (not reached: each round's bound suffices)
+        return _reverted(kept, paths, index, nodes, encounters)
+    return _finished(paths, nodes, encounters, found)
 
 
 def _finished(paths, nodes, encounters, departures) -> Outcome:  # type: ignore[no-untyped-def]
@@ -300,11 +305,12 @@ class _Kept:
     departures: list[Departure]
 
 
-def _revert(kept: _Kept, paths, index: FleetIndex, nodes, encounters) -> None:  # type: ignore[no-untyped-def]
-    """Back to the plan ``kept`` (the index too), its nodes and encounters as they were."""
+def _reverted(kept: _Kept, paths, index: FleetIndex, nodes, encounters) -> Outcome:  # type: ignore[no-untyped-def]
+    """The answer of the plan ``kept``: back to its paths (the index too), its nodes and encounters."""
     back = tuple(Splice(v, 0, paths[v], kept.paths[v]) for v in sorted(paths) if paths[v] != kept.paths[v])
     _apply(back, paths, index, None)
     del nodes[kept.nodes :], encounters[kept.encounters :]
+    return _finished(paths, nodes, encounters, kept.departures)
 
 
 def _no_order(work: Work) -> str:
