@@ -624,3 +624,32 @@ def test_a_scene_with_no_room_for_a_vessel_is_a_row_that_says_so(tmp_path):
     assert main(["campaign", "report", str(out)]) == 0
     text = (out / "report.md").read_text()
     assert "| h | 3 | 0 | — |" in text and "left out of its rates: h 3 of 3." in text
+
+
+def test_a_dask_worker_with_a_comcore_from_before_the_planner_check_stops_the_campaign(tmp_path, capsys):
+    """A worker whose ``run_chunk`` takes no planner (as before session 24) is named, not a traceback."""
+    import shutil
+
+    import comcore
+
+    old = tmp_path / "old"
+    shutil.copytree(Path(comcore.__file__).parent, old / "comcore", ignore=shutil.ignore_patterns("__pycache__"))
+    evaluate = old / "comcore" / "campaign" / "evaluate.py"
+    text = evaluate.read_text()
+    new_signature = "start: int, stop: int, planner: dict[str, str] | None = None\n) -> list"
+    assert new_signature in text
+    evaluate.write_text(
+        text.replace(new_signature, "start: int, stop: int\n) -> list").replace("check_worker(planner)", "")
+    )
+    cluster = LocalDask(workers=1, worker_env={"PYTHONPATH": str(old)})
+    try:
+        out = tmp_path / "d"
+        args = ["campaign", str(write_spec(tmp_path)), "-o", str(out), "--executor", "dask"]
+        code = main([*args, "--scheduler", cluster.address])
+    finally:
+        cluster.close()
+    assert code == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err[-1].startswith("comcore: a worker runs an older comcore than the campaign's comcore ")
+    assert "install the same comcore on every worker" in err[-1]
+    assert not list((out / "chunks").glob("*.parquet"))

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from comcore.campaign.evaluate import run_chunk
-from comcore.campaign.made_by import made_by
+from comcore.campaign.made_by import PlannerMismatchError, describe, made_by
 from comcore.campaign.spec import CampaignSpec
 from comcore.campaign.store import ResultStore
 from comcore.errors import ComcoreError, InputError, MissingExtraError
@@ -212,7 +212,17 @@ def _run_dask(
         )
         futures[fut] = c
     for fut in as_completed(list(futures)):
-        store_chunk(futures[fut], fut.result())
+        try:
+            rows = fut.result()
+        except TypeError as exc:
+            if "run_chunk()" not in str(exc):
+                raise
+            # (a worker whose comcore is older than the planner check: its run_chunk takes no planner)
+            raise PlannerMismatchError(
+                f"a worker runs an older comcore than the campaign's {describe(planner)} ({exc}): its rows "
+                "would mix two planners; install the same comcore on every worker"
+            ) from None
+        store_chunk(futures[fut], rows)
 
 
 def local_cluster(workers: int | None):  # type: ignore[no-untyped-def]
