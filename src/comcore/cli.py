@@ -429,12 +429,10 @@ def _ais(args: argparse.Namespace) -> int:
 
 
 def _export(args: argparse.Namespace) -> int:
-    from comcore.io.missions import MANIFEST, export_missions, not_geographic
+    from comcore.io.missions import MANIFEST, export_missions
 
     solution = read_solution(args.solution)
-    if solution.geo is None:
-        raise not_geographic(str(args.solution))
-    done = export_missions(solution, args.out, args.format, every_cell=args.every_cell)
+    done = export_missions(solution, args.out, args.format, every_cell=args.every_cell, source=str(args.solution))
     print(f"wrote {len(done.written)} {args.format} file(s) and {MANIFEST} to {Path(args.out)}/")
     if done.removed:
         names = ", ".join(p.name for p in done.removed)

@@ -178,15 +178,8 @@ def _family(src: str, raw: Any, field: str) -> Family:
     traffic = f.get("traffic", "transit")
     if traffic not in TRAFFIC:
         raise _fail(src, f"{field}.traffic", f"must be one of {', '.join(TRAFFIC)}, not {traffic!r}")
-    from comcore.traffic import HARBOUR_MIN_HEIGHT  # (here: the scene makers import numpy)
-
-    if traffic == "harbour" and height < HARBOUR_MIN_HEIGHT:
-        raise _fail(
-            src,
-            f"{field}.grid.height",
-            f"harbour traffic needs a grid at least {HARBOUR_MIN_HEIGHT} cells high (berths, the breakwater and "
-            f"water north of it), not {height}",
-        )
+    if traffic == "harbour":
+        _harbour_fits(src, field, height)
     land = f.get("land", 0.0)
     if isinstance(land, bool) or not isinstance(land, (int, float)) or not 0 <= land < 0.6:
         raise _fail(src, f"{field}.land", f"must be a share of cells from 0 to 0.6, not {land!r}")
@@ -195,3 +188,15 @@ def _family(src: str, raw: Any, field: str) -> Family:
         raise _fail(src, f"{field}.at_goal", f"must be 'leave' or 'stay', not {at_goal!r}")
     seed = _int(src, f.get("seed", 0), f"{field}.seed", 0, 2**31)
     return Family(f["name"], count, width, height, float(size), (lo, hi), traffic, float(land), at_goal, seed)
+
+
+def _harbour_fits(src: str, field: str, height: int) -> None:
+    from comcore.traffic import HARBOUR_MIN_HEIGHT  # (here, for a harbour family only: the scene makers import numpy)
+
+    if height < HARBOUR_MIN_HEIGHT:
+        raise _fail(
+            src,
+            f"{field}.grid.height",
+            f"harbour traffic needs a grid at least {HARBOUR_MIN_HEIGHT} cells high (berths, the breakwater and "
+            f"water north of it), not {height}",
+        )

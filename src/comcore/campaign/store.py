@@ -25,6 +25,7 @@ from comcore.campaign.made_by import describe
 from comcore.campaign.spec import CampaignSpec, spec_from_mapping
 from comcore.errors import InputError
 from comcore.io.atomic import make_folder, write_bytes_atomic, write_text_atomic
+from comcore.io.documents import read_document
 
 __all__ = ["ResultStore"]
 
@@ -79,10 +80,7 @@ class ResultStore:
 
     @staticmethod
     def _recorded(planner_file: Path) -> dict[str, str]:
-        try:
-            doc = json.loads(planner_file.read_text())
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise InputError(str(planner_file), None, f"unreadable: {exc}") from None
+        doc = read_document(planner_file)
         if not (isinstance(doc, dict) and all(isinstance(doc.get(k), str) for k in ("comcore", "sources"))):
             raise InputError(str(planner_file), None, "not comcore's: needs the strings 'comcore' and 'sources'")
         return {"comcore": doc["comcore"], "sources": doc["sources"]}

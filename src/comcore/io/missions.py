@@ -139,13 +139,16 @@ class Exported:
     removed: list[Path]
 
 
-def export_missions(solution: Solution, out_dir: str | Path, fmt: str, *, every_cell: bool = False) -> Exported:
+def export_missions(
+    solution: Solution, out_dir: str | Path, fmt: str, *, every_cell: bool = False, source: str | None = None
+) -> Exported:
     """Write one mission file per vessel into ``out_dir``, and its manifest. The earlier export's
-    files in this format that this one does not write are removed (see the module docstring)."""
+    files in this format that this one does not write are removed (see the module docstring).
+    ``source`` names the solution in an error (its file; default: its scenario)."""
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}")
     if solution.geo is None:
-        raise not_geographic(solution.scenario or "solution")
+        raise not_geographic(source or solution.scenario or "solution")
     folder = Path(out_dir)
     manifest = _read_manifest(folder / MANIFEST)
     cruise = solution.geo.get("cruise_mps") or {}

@@ -123,9 +123,13 @@ def _number(v: Any) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
+def _whole(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+
 def _count(doc: dict[str, Any], src: str, key: str) -> int:
     n = doc.get(key) or 0
-    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+    if not _whole(n):
         raise SolutionFileError(src, key, f"must be a whole number, not {n!r}")
     return n
 
@@ -161,7 +165,7 @@ def _encounter(e: dict[str, Any]) -> Encounter:
 
 
 def _round(n: Any) -> int:
-    if isinstance(n, bool) or not isinstance(n, int) or n < 0:
+    if not _whole(n):
         raise ValueError("mending is a round number")
     return n
 
