@@ -479,16 +479,8 @@ def test_the_folder_records_its_planner(serial):
 
 def test_the_planners_digest_follows_its_sources(tmp_path):
     """A copy of the package gives the same digest; one edited file another (each in a fresh process)."""
-    import shutil
-
-    import comcore
-
-    here = Path(comcore.__file__).parent
-    for name, edit in (("same", False), ("edited", True)):
-        shutil.copytree(here, tmp_path / name / "comcore", ignore=shutil.ignore_patterns("__pycache__", "*.nb?"))
-        if edit:
-            with open(tmp_path / name / "comcore" / "planning" / "solver.py", "a") as f:
-                f.write("# another planner\n")
+    package_copy(tmp_path / "same")
+    package_copy(tmp_path / "edited", another_planner)
     code = "import json; from comcore.campaign.made_by import made_by; print(json.dumps(made_by()))"
 
     def digest(folder):
@@ -567,37 +559,8 @@ def test_a_worker_that_is_not_the_drivers_planner_refuses_its_chunk():
 
 def test_a_dask_cluster_with_another_comcore_on_its_workers_stops_the_campaign(tmp_path, capsys):
     """Real workers (``dask worker`` processes) importing an edited copy of the package."""
-    import shutil
-
-    import comcore
-
-    alt = tmp_path / "alt"
-    shutil.copytree(Path(comcore.__file__).parent, alt / "comcore", ignore=shutil.ignore_patterns("__pycache__"))
-    with open(alt / "comcore" / "planning" / "solver.py", "a") as f:
-        f.write("# another planner\n")
-    cluster = LocalDask(workers=1, worker_env={"PYTHONPATH": str(alt)})
-    try:
-        out = tmp_path / "d"
-        code = main(
-            [
-                "campaign",
-                str(write_spec(tmp_path)),
-                "-o",
-                str(out),
-                "--executor",
-                "dask",
-                "--scheduler",
-                cluster.address,
-            ]
-        )
-    finally:
-        cluster.close()
-    assert code == 1
-    err = capsys.readouterr().err.strip().splitlines()
-    assert (
-        err[-1].startswith("comcore: a worker runs comcore") and "install the same comcore on every worker" in err[-1]
-    )
-    assert not list((out / "chunks").glob("*.parquet")) and not (out / "results.parquet").exists()
+    said = refused_by_workers_of(package_copy(tmp_path / "alt", another_planner), tmp_path, capsys)
+    assert said.startswith("comcore: a worker runs comcore")
 
 
 def test_a_scene_with_no_room_for_a_vessel_is_a_row_that_says_so(tmp_path):
@@ -628,20 +591,43 @@ def test_a_scene_with_no_room_for_a_vessel_is_a_row_that_says_so(tmp_path):
 
 def test_a_dask_worker_with_a_comcore_from_before_the_planner_check_stops_the_campaign(tmp_path, capsys):
     """A worker whose ``run_chunk`` takes no planner (as before session 24) is named, not a traceback."""
+
+    def old_signature(root):
+        evaluate = root / "campaign" / "evaluate.py"
+        text = evaluate.read_text()
+        new_signature = "start: int, stop: int, planner: dict[str, str] | None = None\n) -> list"
+        assert new_signature in text
+        old = text.replace(new_signature, "start: int, stop: int\n) -> list").replace("check_worker(planner)", "")
+        evaluate.write_text(old)
+
+    said = refused_by_workers_of(package_copy(tmp_path / "old", old_signature), tmp_path, capsys)
+    assert said.startswith("comcore: a worker runs an older comcore than the campaign's comcore ")
+
+
+def package_copy(folder, edit=None):
+    """``folder`` holding a copy of the installed comcore package (for a ``PYTHONPATH``), ``edit`` applied
+    to the copy's root."""
     import shutil
 
     import comcore
 
-    old = tmp_path / "old"
-    shutil.copytree(Path(comcore.__file__).parent, old / "comcore", ignore=shutil.ignore_patterns("__pycache__"))
-    evaluate = old / "comcore" / "campaign" / "evaluate.py"
-    text = evaluate.read_text()
-    new_signature = "start: int, stop: int, planner: dict[str, str] | None = None\n) -> list"
-    assert new_signature in text
-    evaluate.write_text(
-        text.replace(new_signature, "start: int, stop: int\n) -> list").replace("check_worker(planner)", "")
-    )
-    cluster = LocalDask(workers=1, worker_env={"PYTHONPATH": str(old)})
+    root = folder / "comcore"
+    shutil.copytree(Path(comcore.__file__).parent, root, ignore=shutil.ignore_patterns("__pycache__", "*.nb?"))
+    if edit is not None:
+        edit(root)
+    return folder
+
+
+def another_planner(root):
+    """An edit that changes no plan but the sources (a comment)."""
+    with open(root / "planning" / "solver.py", "a") as f:
+        f.write("# another planner\n")
+
+
+def refused_by_workers_of(copy, tmp_path, capsys):
+    """Run the smoke campaign on one real ``dask worker`` importing ``copy``: it must stop with exit 1 and
+    write no chunk; its last line of stderr, which must ask for the same comcore on every worker."""
+    cluster = LocalDask(workers=1, worker_env={"PYTHONPATH": str(copy)})
     try:
         out = tmp_path / "d"
         args = ["campaign", str(write_spec(tmp_path)), "-o", str(out), "--executor", "dask"]
@@ -649,7 +635,7 @@ def test_a_dask_worker_with_a_comcore_from_before_the_planner_check_stops_the_ca
     finally:
         cluster.close()
     assert code == 1
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1].startswith("comcore: a worker runs an older comcore than the campaign's comcore ")
-    assert "install the same comcore on every worker" in err[-1]
-    assert not list((out / "chunks").glob("*.parquet"))
+    said = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "install the same comcore on every worker" in said
+    assert not list((out / "chunks").glob("*.parquet")) and not (out / "results.parquet").exists()
+    return said
