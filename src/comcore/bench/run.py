@@ -361,18 +361,17 @@ def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
     def time_of(r: dict[str, Any] | None) -> float | None:
         return None if r is None or not r.get("solved") else r.get("total_s")
 
-    mapf = next((r for r in ours if r["suite"] == "peers" and r["vessels"] == 100), None)
-    lacam = next((r for r in rows if r["solver"] == "lacam" and r["suite"] == "peers" and r["vessels"] == 100), None)
-    t_ours, t_lacam = time_of(mapf), time_of(lacam)
+    def at_100(solver: str) -> dict[str, Any] | None:
+        """The row of ``solver`` on the 100-agent peers instance."""
+        return next((r for r in rows if r["solver"] == solver and r["suite"] == "peers" and r["vessels"] == 100), None)
+
+    mapf = at_100("comcore")
+    t_ours, t_lacam = time_of(mapf), time_of(at_100("lacam"))
     if mapf is not None:
         if t_ours is not None and t_lacam is not None:
             measured = f"comcore {_ms(t_ours)} ms, lacam {_ms(t_lacam)} ms: {t_ours / t_lacam:.2f} × lacam"
             verdict = "met" if t_ours <= t_lacam / 8 else "not met"
-            bare = time_of(
-                next(
-                    (r for r in rows if r["solver"] == UNMENDED and r["suite"] == "peers" and r["vessels"] == 100), None
-                )
-            )
+            bare = time_of(at_100(UNMENDED))
             if bare is not None:
                 measured += (
                     f" (without the mending rounds, {UNMENDED}: {_ms(bare)} ms, {bare / t_lacam:.2f} ×, "
