@@ -9,10 +9,10 @@ import pytest
 
 from comcore.planning import repair
 from comcore.planning.close_quarters import judge_plan
-from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.solver import solve
-from comcore.planning.validate import validate_plan
 from comcore.traffic import transit_scene
+
+from .soundness import assert_sound
 
 SCENES = [transit_scene(s, width=24, height=24, vessels=50) for s in range(3)]
 
@@ -42,19 +42,10 @@ def calls(monkeypatch):
     return made
 
 
-def _check(sc, sol):
-    """Solved, valid and safe, and every breach left reported as a departure."""
-    assert sol.solved, sol.unresolved
-    assert validate_plan(sc, sol.paths, holds_allowed=True) == []
-    assert not list(iter_conflicts(sol.paths, sc.at_goal))
-    breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
-    assert len(sol.departures) == len(breached)
-
-
 @pytest.mark.parametrize("sc", SCENES, ids=lambda s: s.name)
 def test_the_fleet_is_planned_afresh_before_any_last_resort(small_budgets, calls, sc):
     sol = solve(sc)
-    _check(sc, sol)
+    assert_sound(sc, sol)
     assert calls and calls[0] == "prioritised"  # (its own vessels may take last resorts after)
     # the fleet plan is one node, every vessel it changed spliced whole
     fleet = [n for n in sol.nodes if len(n.splices) > 1 and n.encounter and n.encounter.manoeuvre == "replan"]
@@ -68,7 +59,7 @@ def test_the_fleet_plans_breaches_are_then_mended(small_budgets, calls):
     mended = 0
     for sc in SCENES:
         sol = solve(sc)
-        _check(sc, sol)
+        assert_sound(sc, sol)
         at = next(i for i, n in enumerate(sol.nodes) if len(n.splices) > 1)
         mended += sum(1 for n in sol.nodes[at + 1 :] if n.splices)
         afresh = repair._prioritised(sc, {v.id: v for v in sc.vessels})
@@ -82,7 +73,7 @@ def test_a_fleet_plan_not_found_sends_the_problem_back_to_the_last_resorts(small
     for sc in SCENES:
         calls.clear()
         sol = solve(sc)
-        _check(sc, sol)
+        assert_sound(sc, sol)
         assert calls[0] == "prioritised" and calls.count("prioritised") == 1 and "last resort" in calls
         assert any(e.manoeuvre == "rule-2b-departure" for e in sol.encounters)
 
@@ -101,7 +92,7 @@ def test_a_breach_no_replan_mends_after_the_fleet_plan_is_reported_not_unresolve
     reported = 0
     for sc in SCENES:
         sol = solve(sc)
-        _check(sc, sol)
+        assert_sound(sc, sol)
         assert sol.paths == repair._prioritised(sc, {v.id: v for v in sc.vessels})
         reported += len(sol.departures)
     assert reported > 0

@@ -7,11 +7,10 @@ then departs from the rules fewer times, else the plan before it is restored.
 import pytest
 
 from comcore.planning import repair
-from comcore.planning.close_quarters import judge_plan
-from comcore.planning.conflicts import iter_conflicts
 from comcore.planning.solver import solve
-from comcore.planning.validate import validate_plan
 from comcore.traffic import harbour_scene, transit_mix
+
+from .soundness import assert_sound
 
 ROUNDS = repair.MENDING_ROUNDS
 # Scenes with departures left by the list without the rounds (and some with none).
@@ -25,10 +24,7 @@ SCENES = [
 def _solved(sc, rounds, monkeypatch):
     monkeypatch.setattr(repair, "MENDING_ROUNDS", rounds)
     sol = solve(sc)
-    assert sol.solved
-    assert not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes())
-    assert next(iter_conflicts(sol.paths, sc.at_goal), None) is None  # safe
-    assert len(sol.departures) == sum(1 for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant)
+    assert_sound(sc, sol)
     return sol
 
 

@@ -1,0 +1,14 @@
+"""The check the solution-list tests share: a plan solved, valid, safe, and honest about its breaches."""
+
+from comcore.planning.close_quarters import judge_plan
+from comcore.planning.conflicts import iter_conflicts
+from comcore.planning.validate import validate_plan
+
+
+def assert_sound(sc, sol):
+    """Solved; valid, its holds reported; safe; and every breach left reported as a departure."""
+    assert sol.solved, sol.unresolved
+    assert validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()) == []
+    assert not list(iter_conflicts(sol.paths, sc.at_goal))
+    breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
+    assert len(sol.departures) == len(breached)
