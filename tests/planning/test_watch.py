@@ -80,6 +80,10 @@ def _kept_up_to_date(fleet, changes, at_goal, with_old, *, tables):
         fresh = ProblemWatch(FleetIndex(at_goal, headings(current), current))
         assert watch.problems() == fresh.problems()
         assert dict(watch.pairs()) == dict(fresh.pairs())
+        # Pairs of certified vessels dropped from the heap come back when the watch is reopened.
+        watch.earliest(set(current))
+        watch.reopen()
+        assert watch.earliest(set()) == fresh.earliest(set())
 
 
 @settings(max_examples=100, deadline=None)

@@ -223,7 +223,7 @@ def repair(
             if mending < rounds and found:
                 kept = _Kept(dict(paths), len(nodes), len(encounters), found)
                 mending += 1
-                watch = ProblemWatch(index)  # every pair's breaches again, every vessel uncertified
+                watch.reopen()  # every pair's breaches again, every vessel uncertified
                 certified = set()
                 bound += len(vessels)  # (each vessel certified once more at most)
                 continue

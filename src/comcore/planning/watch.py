@@ -105,6 +105,20 @@ class ProblemWatch:
             return self._problem(pair)
         return None
 
+    def reopen(self) -> None:
+        """Every pair's problem eligible again, as in a watch started now on the index's plans: the
+        heap made afresh from the pairs' problems it keeps (:meth:`earliest` drops a pair of two
+        certified vessels from the heap, not its problem). A round of mending (``repair``, step 4)
+        starts so, with every vessel uncertified: a new watch's first look at the whole fleet
+        found the same pairs and problems, at a fleet's cost (100 vessels on 32 × 32: ~1.5 ms)."""
+        tracks = self.index.tracks
+        heap = [(_order(p), pair, self._version[pair]) for pair, p in self.best.items()]
+        heap += [
+            (_row_order(*pair, tracks[pair[0]], row), pair, self._version[pair]) for pair, row in self._rows.items()
+        ]
+        heapify(heap)
+        self._heap = heap
+
     def problems(self) -> dict[Pair, Problem]:
         """Every pair's first problem (pairs without one left out)."""
         return {pair: self._problem(pair) for pair in sorted(self.best.keys() | self._rows.keys())}
