@@ -368,6 +368,7 @@ _MOST_NODES = 1 << 31
 #: From a closed set of this many rows (512 KB: beyond the core's own caches) the search asks for the
 #: memory of the nodes it will pop next ahead of time (:mod:`.prefetch`; see :func:`_expand`).
 _PREFETCH_FROM = 1 << 15
+_FIRST_ROWS = 64
 #: A search with the rules left out keeps, once its closed set takes an eighth as many bytes (16 a row),
 #: a bit for each key ``(cell, course, step)`` closed by a state with no open episodes (all of them but
 #: the start's): one byte a cell and step up to the fleet's standing still (256 × 256 cells and 600
@@ -652,7 +653,9 @@ def _search(  # type: ignore[no-untyped-def]
     buckets = np.empty(2 * (b0 + rise + 1), np.int64)
     hints = np.empty(buckets.shape[0], np.int64)
     runs = np.empty((64, 4), np.int64)  # (small: a handful live in a bucket; grown when short)
-    closed = np.full((1024, 2), -1, np.int64)  # the closed set: (cell, course, step) -> the last node closed there
+    closed = np.full(
+        (_FIRST_ROWS, 2), -1, np.int64
+    )  # the closed set: (cell, course, step) -> the last node closed there
     # (and how many episodes are in her key: _NODE_BITS)
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
     rows = 8
@@ -667,7 +670,7 @@ def _search(  # type: ignore[no-untyped-def]
         resume_next[k] = resume_at[i, 1]
         resume_at[i, 0], resume_at[i, 1] = key, k
         n_resume += 1
-    memo = np.full((1024, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
+    memo = np.full((_FIRST_ROWS, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
     bit_closed = np.empty(1024, np.int64)  # the cell-steps of the states closed in the bits alone
     dense_size = max(2, ((t_static + 1) * water.shape[1] * width * 8 + 7) >> 3)
