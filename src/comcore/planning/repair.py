@@ -245,7 +245,8 @@ def repair(
             vid, new_path, encounter = replanned
             certified.add(vid)
             splice = Splice(vid, 0, paths[vid], new_path)
-            _apply((splice,), paths, index, watch)
+            if new_path != paths[vid]:  # (a replan may keep her plan as it is: nothing to enter then)
+                _apply((splice,), paths, index, watch)
             _record(
                 nodes, encounters, problem, replace(encounter, mending=mending) if mending else encounter, (splice,)
             )
