@@ -6,9 +6,11 @@ from comcore.planning.validate import validate_plan
 
 
 def assert_sound(sc, sol):
-    """Solved; valid, its holds reported; safe; and every breach left reported as a departure."""
+    """Solved; valid, its holds reported; safe; every breach left reported as a departure; and every
+    encounter of the list a manoeuvre made (a plan changed), not a replan that kept the plans."""
     assert sol.solved, sol.unresolved
     assert validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()) == []
     assert not list(iter_conflicts(sol.paths, sc.at_goal))
     breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
     assert len(sol.departures) == len(breached)
+    assert all(any(s.removed != s.inserted for s in n.splices) for n in sol.nodes if n.encounter is not None)

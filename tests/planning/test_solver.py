@@ -148,7 +148,7 @@ def test_replans_past_their_budgets_take_the_safe_plan_and_report_its_breaches(m
 
     monkeypatch.setattr(repair, "STRICT_BUDGET", 0)
     monkeypatch.setattr(repair, "SOFT_BUDGET", 0)
-    replanned = 0
+    named = 0
     for seed in range(6):
         sc = transit_scene(seed, width=10, height=10, vessels=12)
         sol = solve(sc)
@@ -156,8 +156,11 @@ def test_replans_past_their_budgets_take_the_safe_plan_and_report_its_breaches(m
         assert validate_plan(sc, sol.paths, holds_allowed=True) == []
         breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
         assert len(sol.departures) == len(breached)
-        replanned += sum(e.manoeuvre == "rule-2b-departure" for e in sol.encounters)
-    assert replanned > 0  # the last resort was taken, and its breaches named
+        named += len(sol.departures)
+    # The last resorts were taken (no other plan is within budgets of 0: the fleet plan is made of
+    # them), and their breaches named. A replan that then finds a vessel's own plan again records
+    # nothing (docs/colregs.md, step 2): until session 25 it was a "rule-2b-departure" of 0 steps.
+    assert named > 0
 
 
 @pytest.mark.parametrize("enabled", [True, False])

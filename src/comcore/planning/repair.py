@@ -244,9 +244,10 @@ def repair(
         if replanned is not None:
             vid, new_path, encounter = replanned
             certified.add(vid)
+            if encounter is None:
+                continue  # her plan as it is was the best the replan found: she keeps it, no manoeuvre made
             splice = Splice(vid, 0, paths[vid], new_path)
-            if new_path != paths[vid]:  # (a replan may keep her plan as it is: nothing to enter then)
-                _apply((splice,), paths, index, watch)
+            _apply((splice,), paths, index, watch)
             _record(
                 nodes, encounters, problem, replace(encounter, mending=mending) if mending else encounter, (splice,)
             )
@@ -442,7 +443,9 @@ def _candidates(situation: Situation, problem: Problem, certified: set[str]) -> 
 
 def _replan_one(
     scenario, vessels, paths, problem: Problem, certified, index, work, *, last_resort: bool
-) -> tuple[str, Path, Encounter] | None:  # type: ignore[no-untyped-def]
+) -> tuple[str, Path, Encounter | None] | None:  # type: ignore[no-untyped-def]
+    """The vessel of ``problem`` to replan, her new plan and its encounter — ``None`` for the
+    encounter if the plan found is hers as it stands; ``None`` if no candidate has a plan."""
     situation = _situation(index.tracks, problem)
     entry = problem.time if problem.episode is None else problem.episode.start
     best = None
@@ -469,6 +472,10 @@ def _replan_one(
     if best is None or work.out:
         return None  # (with the work spent, a search may have been cut short: the choice is not made)
     _, vid, new_path, breaches = best
+    if new_path == paths[vid]:
+        # The vessel replanned has no better plan than hers (the breach is the other's to mend, or
+        # no one's): she is certified and nothing is recorded — an encounter says what a vessel did.
+        return vid, new_path, None
     manoeuvre = _manoeuvre_name(situation, vid, paths[vid], new_path, breaches)
     encounter = _encounter(problem, situation, manoeuvre, paths, {vid: new_path}, departure=breaches > 0)
     return vid, new_path, encounter
