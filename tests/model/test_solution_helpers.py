@@ -57,3 +57,21 @@ def test_the_same_track_held_at_other_steps(old, at, moves, held):
             new.insert(t, new[t])
         new = tuple(new)
     assert _same_track(old, new) == (_without_holds(old) == _without_holds(new))
+
+
+def test_a_replan_on_the_same_track_is_named_by_its_first_change_of_speed():
+    """A replan that only changes where a vessel holds is a slow-down if she first holds more,
+    a speed-up if she first holds less (until session 25 both were slow-downs)."""
+    from types import SimpleNamespace
+
+    from comcore.planning.repair import _manoeuvre_name
+
+    crossing = SimpleNamespace(type="crossing", give_way="a", stand_on="b")
+    straight = ((0, 0), (1, 0), (2, 0), (3, 0))
+    held_at_1 = ((0, 0), (0, 0), (1, 0), (2, 0), (3, 0))
+    held_at_3 = ((0, 0), (1, 0), (2, 0), (2, 0), (3, 0))
+    assert _manoeuvre_name(crossing, "a", straight, held_at_1, 0) == "slow-down"
+    assert _manoeuvre_name(crossing, "a", held_at_1, straight, 0) == "speed-up"  # the hold taken out
+    assert _manoeuvre_name(crossing, "a", held_at_1, held_at_3, 0) == "speed-up"  # the hold put later
+    assert _manoeuvre_name(crossing, "a", held_at_3, held_at_1, 0) == "slow-down"  # the hold put earlier
+    assert _manoeuvre_name(crossing, "a", straight, held_at_1, 1) == "rule-2b-departure"

@@ -580,8 +580,8 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work |
 def _manoeuvre_name(situation: Situation, vid: str, old: Path, new: Path, breaches: int) -> str:
     if breaches:
         return "rule-2b-departure"
-    if _same_track(old, new):
-        return "slow-down"
+    if _same_track(old, new):  # only her holds changed: named by the first change of speed
+        return "speed-up" if first_action(old, new) == "speed-up" else "slow-down"
     if situation.type == "head-on":
         return "starboard-detour"
     if situation.type == "crossing" and vid == situation.give_way:
