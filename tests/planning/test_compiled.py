@@ -81,7 +81,7 @@ ops = st.lists(
 )
 
 
-@pytest.mark.parametrize("min_shift", [2, 3])
+@pytest.mark.parametrize("min_shift", [0, 2, 3])
 @settings(max_examples=60, deadline=None)
 @given(ops, st.sampled_from([AtGoal.LEAVE, AtGoal.STAY]), st.integers(0, 11), st.booleans())
 def test_the_arrays_answer_as_the_index_does_after_any_changes(min_shift, operations, at_goal, read_after, each):

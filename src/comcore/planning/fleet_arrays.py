@@ -28,12 +28,17 @@ from comcore.planning.quick_checks import water_of
 
 __all__ = ["FleetArrays", "arrays_of", "water_of"]
 
-#: Zones are at least 2**MIN_SHIFT cells a side (the index's), and wider while there would be more
-#: than ZONES_PER_VESSEL of them per vessel (at least 64): the zone table, one head per zone and
-#: step, then stays within a few entries per vessel-step — memory linear in the plans, not in
-#: the grid's area times the horizon — and a zone holds about a vessel at a time either way.
-MIN_SHIFT = 2
-ZONES_PER_VESSEL = 4
+#: Zones are at least 2**MIN_SHIFT cells a side, and wider while there would be more than
+#: ZONES_PER_VESSEL of them per vessel (at least 64): the zone table, one head per zone and step,
+#: then stays within 16 heads per vessel-step — memory linear in the plans, not in the grid's
+#: area times the horizon. Cells of their own where that allows (session 25; 4 × 4 and 4 per
+#: vessel before): whether a cell is taken at a step — four times an expansion — then walks only
+#: the vessels in that cell, and the walks of the close-quarters range (5 × 5 cells) are
+#: remembered by the search. Measured in one process, the same plans: 100 random vessels on
+#: 32 × 32 under stay 48.6 → 45.1 ms (cells of their own; 2 × 2 cells: 46.6 ms), random 1000 on
+#: 256 × 256 and transit 500 on 128 × 128 unchanged within the noise (docs/bench.md, Session 25).
+MIN_SHIFT = 0
+ZONES_PER_VESSEL = 16
 
 
 def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArrays:
