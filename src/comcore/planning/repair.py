@@ -31,8 +31,8 @@ vertex or swap conflict, or a close-quarters breach. In order of preference:
    either vessel mends leaves both as they are (certified, the breach reported), as
    long as the plan is safe.
 
-4. **Mending rounds**: when the list ends with breaches, it goes over the fleet once more (a new
-   watch, every vessel uncertified), each breach's vessels replanned as in step 2 but with no paper
+4. **Mending rounds**: when the list ends with breaches, it goes over the fleet once more (the
+   watch reopened, every vessel uncertified), each breach's vessels replanned as in step 2 but with no paper
    manoeuvre and no last resort, a breach no replan mends kept; the round is kept only if the plan
    then has fewer departures, else the plan before it is restored. At most :data:`MENDING_ROUNDS`.
    A vessel certified early was planned around the others' plans as they were then: transit traffic
@@ -46,7 +46,9 @@ an uncertified vessel and every successful step 2 certifies one: at most one per
 vessel. Step 3 runs at most once, with at most ``min(n + 1, FLEET_ORDERS)`` orders of
 ``n`` bounded searches, and after it every vessel is certified at most once more (by step 2, or
 with a breach kept), and so again in each mending round. The whole loop is therefore bounded by
-``max_iterations + (2 + MENDING_ROUNDS) n + 2`` nodes.
+``max_iterations + (2 + MENDING_ROUNDS) n + 2`` nodes; and an iteration that adds no node (a
+breach kept, or a replan that finds the vessel's own plan again) certifies a vessel, so there are
+at most ``n`` of those between two of these resets.
 """
 
 from __future__ import annotations
@@ -277,8 +279,8 @@ def repair(
         encounter = _encounter(problem, situation, "replan", paths, whole, departure=False)
         _apply(splices, paths, index, None)  # (no watch: a new one is made below)
         _record(nodes, encounters, problem, encounter, splices)
-        # The fresh plan is safe; its breaches are then mended like any (a new watch: the old one
-        # dropped the pairs of certified vessels for good), each vessel certified once more at most.
+        # The fresh plan is safe; its breaches are then mended like any (a new watch: the fleet plan
+        # was entered without one), each vessel certified once more at most.
         watch = ProblemWatch(index)
         certified = set()
         bound += len(vessels)  # (each vessel certified once more at most: see the module docstring)

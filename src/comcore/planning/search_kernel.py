@@ -368,6 +368,9 @@ _MOST_NODES = 1 << 31
 #: From a closed set of this many rows (512 KB: beyond the core's own caches) the search asks for the
 #: memory of the nodes it will pop next ahead of time (:mod:`.prefetch`; see :func:`_expand`).
 _PREFETCH_FROM = 1 << 15
+#: The rows the closed set and the near-vessel memo start with (grown as they fill; neither is read
+#: in slot order). They started at 1 024 until session 25: 32 KB filled a search, most of a small
+#: search's cost in situ (1–10 expansions: 33 → 27 µs on 100 vessels on 32 × 32; docs/bench.md).
 _FIRST_ROWS = 64
 #: A search with the rules left out keeps, once its closed set takes an eighth as many bytes (16 a row),
 #: a bit for each key ``(cell, course, step)`` closed by a state with no open episodes (all of them but
@@ -653,10 +656,9 @@ def _search(  # type: ignore[no-untyped-def]
     buckets = np.empty(2 * (b0 + rise + 1), np.int64)
     hints = np.empty(buckets.shape[0], np.int64)
     runs = np.empty((64, 4), np.int64)  # (small: a handful live in a bucket; grown when short)
-    closed = np.full(
-        (_FIRST_ROWS, 2), -1, np.int64
-    )  # the closed set: (cell, course, step) -> the last node closed there
-    # (and how many episodes are in her key: _NODE_BITS)
+    # The closed set: (cell, course, step) -> the last node closed there (and how many episodes are
+    # in her key: _NODE_BITS).
+    closed = np.full((_FIRST_ROWS, 2), -1, np.int64)
     # the old plan's steps after `after` (and t0) by cell, to resume it: first step of each cell, then a chain
     rows = 8
     while rows < 2 * fx.shape[0]:
