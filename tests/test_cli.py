@@ -182,6 +182,17 @@ def test_an_output_of_the_wrong_kind_or_named_twice_is_refused_before_any_work(t
     assert not d.exists()
 
 
+def test_a_solution_given_where_the_scenario_goes_is_named_as_such(tmp_path, capsys):
+    sol = tmp_path / "s.json"
+    assert main(["solve", CROSSING, "-o", str(sol)]) == 0
+    capsys.readouterr()
+    fig = tmp_path / "fig.png"
+    assert main(["plot", str(sol), "-o", str(fig)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"comcore: error: {sol}: format: this is a 'comcore.solution/1' file, not a scenario"]
+    assert not fig.exists()
+
+
 def test_plot_refuses_another_scenario_s_solution_but_draws_an_unresolved_one(tmp_path, capsys):
     ten = str(scenario_path("paper-ten-vessels"))
     sol = tmp_path / "ten.json"

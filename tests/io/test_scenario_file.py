@@ -85,6 +85,11 @@ def variant(**changes):
         (variant(grid__cell_size=-1), "grid.cell_size", "positive"),
         (variant(grid__colour="blue"), "grid", "unknown key 'colour'"),
         (variant(vesels=[]), None, "unknown key 'vesels'"),
+        (
+            {"format": "comcore.solution/1", "paths": {}},
+            "format",
+            "this is a 'comcore.solution/1' file, not a scenario",
+        ),
         (variant(vessels=[]), "vessels", "non-empty"),
         ({"grid": BASE["grid"]}, "vessels", "missing"),
         (variant(vessels__0__start=[0]), "vessels[0].start", "two integers"),

@@ -94,6 +94,10 @@ def scenario_from_mapping(
     ck = _Checker(source)
     if data is None:
         raise ck.fail(None, "the file is empty")
+    kind = data.get("format") if isinstance(data, Mapping) else None
+    if isinstance(kind, str) and kind.startswith("comcore."):
+        # (another of comcore's files — a solution, say — where a scenario was asked for)
+        raise ck.fail("format", f"this is a {kind!r} file, not a scenario")
     top = ck.mapping(data, None, _TOP_KEYS)
     name = top.get("name", default_name if default_name is not None else Path(source).stem)
     if not isinstance(name, str) or not name.strip():
