@@ -159,3 +159,32 @@ def test_the_neighbours_of_a_vessel_hold_every_one_within_reach(positions, moves
             assert set(got) <= present and len(got) == len(set(got))
             within = {b for b in present if math.hypot(states[b].x - states[a].x, states[b].y - states[a].y) < side}
             assert within <= set(got)
+
+
+def test_the_course_broadcast_is_the_leg_nearest_her_heading_or_her_compass():
+    """On her plan: the leg into her cell, or the next leg once she has swung nearer to it; her
+    compass (rounded) when she is far off both, as when she stopped before a turn was done."""
+    from comcore.model.geometry import Heading
+    from comcore.sim.guidance import TimedPlan
+    from comcore.sim.kinematics import ShipState
+    from comcore.sim.simulator import _course_on_plan
+
+    plan = TimedPlan(((0, 0), (1, 0), (1, 1), (1, 1)), 0.0, 10.0, 10.0)  # east, then north, then a hold
+    at = (15.0, 5.0)  # the centre of (1, 0), at step 1 (t = 10 s)
+    assert _course_on_plan(plan, 10.0, 10.0, ShipState(*at, 90.0, 1.0)) is Heading.E  # on the leg in
+    assert _course_on_plan(plan, 10.0, 10.0, ShipState(*at, 40.0, 1.0)) is Heading.N  # swung onto the next
+    assert _course_on_plan(plan, 10.0, 10.0, ShipState(*at, 45.0, 1.0)) is Heading.E  # (a tie: the leg in)
+    held = (15.0, 15.0)  # (1, 1) at step 3, holding: her legs are the one in (north) alone
+    assert _course_on_plan(plan, 30.0, 10.0, ShipState(*held, 20.0, 0.0)) is Heading.N
+    assert _course_on_plan(plan, 30.0, 10.0, ShipState(*held, 300.0, 0.0)) is Heading.W  # her compass
+
+
+@pytest.mark.parametrize(("side", "seed"), [(7, 86), (10, 82), (15, 48)])
+def test_a_group_replanned_while_a_vessel_swings_onto_her_next_leg_keeps_hulls_a_length_apart(side, seed):
+    """Until session 25 the broadcast course was always the leg into her cell: these runs were
+    given a first move that, on her real heading, was almost a reversal, and brought hulls 0.9 m
+    apart while she came about."""
+    sc = transit_scene(seed, width=side, height=side, vessels=10)
+    summary = summarise(simulate(sc))
+    assert summary["disagreements"] == 0 and summary["all_arrived"]
+    assert summary["min_hull_clearance_m"] >= max(v.length for v in sc.vessels)
