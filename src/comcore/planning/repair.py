@@ -220,16 +220,14 @@ def repair(
         if problem is None:
             # With no vessel certified, every pair's problems were eligible and the watch found none.
             found = _departures(watch) if certified else []
-            if kept is not None and len(found) >= len(kept.departures):
-                return _reverted(kept, paths, index, nodes, encounters)  # (the round mended nothing on the whole)
-            if mending < rounds and found:
+            if mending < rounds and found and not _unmended(kept, found):
                 kept = _Kept(dict(paths), len(nodes), len(encounters), found)
                 mending += 1
                 watch.reopen()  # every pair's breaches again, every vessel uncertified
                 certified = set()
                 bound += len(vessels)  # (each vessel certified once more at most)
                 continue
-            return _finished(paths, nodes, encounters, found)
+            return _ended(kept, found, paths, index, nodes, encounters)
         local = None
         # (In a round of mending, step 4, no paper manoeuvre: it could bring a conflict back.)
         if not mending and splices_used < max_iterations and not (set(problem.vessels) & certified):
@@ -288,8 +286,20 @@ def repair(
         problem = watch.earliest(certified)
         if problem is not None:
             return _give_up(scenario, paths, nodes, encounters, problem, f"iteration bound reached ({bound} nodes)")
-    found = _departures(watch) if certified else []
-    if kept is not None and len(found) >= len(kept.departures):  # (not reached: each round's bound suffices)
+    # (Not reached with a round under way: each round's bound suffices.)
+    return _ended(kept, _departures(watch) if certified else [], paths, index, nodes, encounters)
+
+
+def _unmended(kept: _Kept | None, found: list[Departure]) -> bool:
+    """Whether the round under way (``kept``: the plan before it) left no fewer departures than that plan."""
+    return kept is not None and len(found) >= len(kept.departures)
+
+
+def _ended(kept: _Kept | None, found: list[Departure], paths, index: FleetIndex, nodes, encounters) -> Outcome:  # type: ignore[no-untyped-def]
+    """The list's answer once it ends with the departures ``found``: the plan before the round under
+    way if that round mended nothing on the whole (:func:`_unmended`), else the plan as it is."""
+    if _unmended(kept, found):
+        assert kept is not None
         return _reverted(kept, paths, index, nodes, encounters)
     return _finished(paths, nodes, encounters, found)
 

@@ -353,14 +353,20 @@ def _course_on_plan(plan: TimedPlan, t: float, size: float, state: ShipState) ->
     if 0 <= k < len(plan.cells) and plan.cells[k] == cell:
         for j in range(k, 0, -1):
             if plan.cells[j] != plan.cells[j - 1]:
-                legs = [Heading.between(plan.cells[j - 1], plan.cells[j])]  # the leg in, then the next
+                leg = Heading.between(plan.cells[j - 1], plan.cells[j])  # the leg in
                 if k + 1 < len(plan.cells) and plan.cells[k + 1] != cell:
-                    legs.append(Heading.between(cell, plan.cells[k + 1]))
-                off, leg = min((abs(angle_diff(state.heading, h.degrees)), i, h) for i, h in enumerate(legs))[::2]
-                if off <= 45.0:
+                    goes = Heading.between(cell, plan.cells[k + 1])  # the next (a tie keeps the leg in)
+                    if _off(state, goes) < _off(state, leg):
+                        leg = goes
+                if _off(state, leg) <= 45.0:
                     return leg
                 break  # (far off both, as when she stopped before her turn was done: her compass)
     return Heading.nearest(state.heading)
+
+
+def _off(state: ShipState, course: Heading) -> float:
+    """How many degrees her heading is off ``course``."""
+    return abs(angle_diff(state.heading, course.degrees))
 
 
 def _component(start: str, near: Mapping[str, set[str]]) -> set[str]:
