@@ -104,5 +104,6 @@ def test_the_rounds_can_be_turned_off_from_the_command_line(tmp_path, capsys):
     assert main(["solve", str(f), "--mending-rounds", "-1", "-o", str(tmp_path / "x.json")]) == 2
     assert capsys.readouterr().err.strip() == "comcore: error: --mending-rounds: must be from 0 to 10, not -1"
     assert not (tmp_path / "x.json").exists()
-    with pytest.raises(ValueError, match="mending_rounds must be a whole number from 0"):
-        solve(sc, mending_rounds=-1)
+    for bad in (-1, 1.5, 2.0, True, "2"):  # (a float that is whole is refused too: a count of rounds)
+        with pytest.raises(ValueError, match="mending_rounds must be a whole number from 0"):
+            solve(sc, mending_rounds=bad)  # type: ignore[arg-type]

@@ -21,6 +21,7 @@ it passes the validator.
 from __future__ import annotations
 
 import time
+from numbers import Integral
 
 from comcore.errors import ComcoreError, ScenarioError
 from comcore.model.conflict import Path
@@ -87,7 +88,9 @@ def solve(
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, not {method!r}")
-    if mending_rounds is not None and (isinstance(mending_rounds, bool) or mending_rounds < 0):
+    if mending_rounds is not None and (
+        isinstance(mending_rounds, bool) or not isinstance(mending_rounds, Integral) or mending_rounds < 0
+    ):
         raise ValueError(f"mending_rounds must be a whole number from 0, not {mending_rounds!r}")
     broken = fleet_problem(scenario.grid, scenario.vessels)
     if broken is not None:  # (a scenario made in code: a file's was checked as it was read)
