@@ -320,3 +320,12 @@ def test_a_fleet_made_in_code_that_breaks_its_grid_is_named_not_planned(grid, fl
     with pytest.raises(ScenarioError) as info:
         solve(sc)
     assert info.value.source == "scenario 'made'" and info.value.field == field and problem in info.value.problem
+
+
+@pytest.mark.parametrize("last", [0, 1, 3, 9, 40])
+def test_a_strict_replan_starts_from_each_lookback_once_latest_first(last):
+    from comcore.planning.repair import _LOOKBACK, _starts
+
+    for entry in range(-2, 50):
+        want = sorted({max(0, min(entry - d, last)) for d in _LOOKBACK} | {0}, reverse=True)
+        assert _starts(entry, last) == want, (entry, last)

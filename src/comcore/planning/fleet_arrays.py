@@ -53,7 +53,8 @@ def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArray
         mirror.width = max(mirror.x0 + mirror.width, extent[0]) - mirror.x0  # made by a reader with no grid:
         mirror.height = max(mirror.y0 + mirror.height, extent[1]) - mirror.y0  # the grid's cells now too
         mirror._build()
-    mirror.sync()
+    if index.dirty or index.horizon != mirror.horizon or not index._built:  # (else in step: most calls)
+        mirror.sync()
     return mirror
 
 

@@ -104,7 +104,16 @@ def xy_arrays(path: Path) -> tuple[Any, Any]:
     """``(xs, ys)`` of a path as contiguous numpy int64 arrays: the noted ones, else laid out now
     (numpy imported here, not with comcore)."""
     found = _noted(path)
-    return found if found is not None else _laid_out((path,))
+    if found is not None:
+        return found
+    if not path:  # (a search with no plan to resume asks for this one: made once)
+        if not _EMPTY:
+            _EMPTY.extend(_laid_out(((),)))
+        return _EMPTY[0], _EMPTY[1]
+    return _laid_out((path,))
+
+
+_EMPTY: list = []  # type: ignore[type-arg]  # the empty path's arrays, once made (read, never written)
 
 
 def _laid_out(paths: Sequence[Path]) -> tuple[Any, Any]:

@@ -54,7 +54,6 @@ at most ``n`` of those between two of these resets.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from contextlib import nullcontext
 from dataclasses import dataclass, replace
 from itertools import compress
 from operator import ne
@@ -141,7 +140,10 @@ class Work:
         if left is not None:
             budget = left if budget is None else min(budget, left)
         before = planner.expansions
-        with compiled.within(True) if self.compiled_searches else nullcontext():
+        if self.compiled_searches:
+            with compiled.within(True):
+                found = planner.plan(vessel, prefix, budget=budget, **kw)
+        else:
             found = planner.plan(vessel, prefix, budget=budget, **kw)
         self.spent += planner.expansions - before
         return found
@@ -531,8 +533,7 @@ def _replan(
     if not compliant:
         return _fewest_breaches(planner, vessel, work, last_resort=last_resort)
     own = paths[vessel.id]
-    starts = sorted({max(0, min(entry - d, len(own) - 1)) for d in _LOOKBACK} | {0}, reverse=True)
-    for t_from in starts:
+    for t_from in _starts(entry, len(own) - 1):
         left = STRICT_BUDGET - planner.expansions
         if left <= 0:
             break
@@ -540,6 +541,17 @@ def _replan(
         if found is not None:
             return found
     return None
+
+
+def _starts(entry: int, last: int) -> list[int]:
+    """The steps a strict replan may start from, latest first, once each: :data:`_LOOKBACK` steps
+    before the encounter at ``entry`` (within the plan's steps ``0..last``), and the start."""
+    starts = [0]
+    for d in reversed(_LOOKBACK):  # (the earliest first: each later one goes in front)
+        t = max(0, min(entry - d, last))
+        if t != starts[0]:
+            starts.insert(0, t)
+    return starts
 
 
 def _fewest_breaches(
