@@ -126,6 +126,20 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("-o", "--out", default="comcore-bench", metavar="DIR", help="default ./comcore-bench")
     b.add_argument("--no-peers", action="store_true", help="leave out the pymapf peers")
     b.add_argument("--time-limit", type=float, default=60.0, metavar="S", help="per solver and instance (default 60)")
+    b.add_argument(
+        "--suite",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="only this suite: scaling, open, paper, peers or movingai (repeatable; default: all)",
+    )
+    b.add_argument(
+        "--instance",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="only this instance, e.g. random-32-n100-stay (repeatable; default: all)",
+    )
 
     pl = sub.add_parser("plot", help="draw a scenario, or a scenario and its solution, as a north-up PNG (or SVG, PDF)")
     pl.add_argument("scenario", metavar="SCENARIO")
@@ -488,11 +502,19 @@ def _campaign(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from comcore.bench.run import run_bench
+    from comcore.bench.run import chosen, run_bench
 
     if not 0 < args.time_limit <= 3600:
         raise InputError("--time-limit", None, f"must be above 0 and at most 3600 seconds, not {args.time_limit}")
-    run_bench(args.out, quick=args.quick, peers=not args.no_peers, time_limit=args.time_limit)
+    suites, names = tuple(args.suite), tuple(args.instance)
+    try:
+        chosen(args.quick, suites, names)
+    except ValueError as exc:
+        field, problem = str(exc).split(": ", 1)
+        raise InputError(field, None, problem) from None
+    run_bench(
+        args.out, quick=args.quick, peers=not args.no_peers, time_limit=args.time_limit, suites=suites, names=names
+    )
     print(f"wrote {Path(args.out)}/bench.csv, bench.md and bench.png")
     return EXIT_OK
 

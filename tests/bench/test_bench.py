@@ -214,3 +214,51 @@ def test_the_time_limit_is_the_solvers_alone_not_the_making_of_the_scene():
     inst = bench_run.Instance("scaling", "slow-to-make", slow_make, 4, 8, 0.0)
     result = bench_run._in_turns(inst, ("comcore",), 1.0)["comcore"]
     assert result["solved"] and result["total_s"] < 1.0
+
+
+def test_a_run_of_some_suites_or_instances_runs_those_and_says_its_targets_are_partial(tmp_path, monkeypatch):
+    quick = [i.name for i in bench_run.instances(True)]
+    assert [i.name for i in bench_run.chosen(True)] == quick
+    paper = [i.name for i in bench_run.chosen(True, ("paper",))]
+    assert paper and paper == [n for n in quick if n.startswith("paper-")]
+    both = bench_run.chosen(False, ("paper", "peers"), ("random-32-n100-stay", "paper-crossing"))
+    assert [i.name for i in both] == ["paper-crossing", "random-32-n100-stay"]  # (in the run's order)
+    with pytest.raises(ValueError, match="--suite: no suite 'papers'"):
+        bench_run.chosen(True, ("papers",))
+    with pytest.raises(ValueError, match="no instance 'random-32-n100-stay' in the paper suite of a quick run"):
+        bench_run.chosen(True, ("paper",), ("random-32-n100-stay",))
+
+    def tiny(quick):
+        yield bench_run.Instance("scaling", "transit-7-n4", bench_run._transit(1, 7, 4, 0.0), 4, 7, 0.0)
+        yield bench_run.Instance("paper", "paper-crossing", bench_run._paper("paper-crossing"), 2, 7, 0.0)
+
+    monkeypatch.setattr(bench_run, "instances", tiny)
+    rows = bench_run.run_bench(tmp_path, suites=("paper",), time_limit=20, echo=lambda _: None)
+    assert [(r["instance"], r["solver"]) for r in rows] == [("paper-crossing", "comcore")]
+    md = (tmp_path / "bench.md").read_text()
+    assert "A partial run" in md and "on this partial run's instances only |" in md
+    whole = bench_run.run_bench(tmp_path / "all", time_limit=20, echo=lambda _: None)
+    assert len(whole) == 2 and "partial" not in (tmp_path / "all" / "bench.md").read_text()
+
+
+@pytest.mark.parametrize(
+    "args, said",
+    [
+        (
+            ["--suite", "nope"],
+            "comcore: error: --suite: no suite 'nope' (the suites: scaling, open, paper, peers, movingai)",
+        ),
+        (
+            ["--quick", "--instance", "transit-256-n1000-l0"],
+            "comcore: error: --instance: no instance 'transit-256-n1000-l0' in a quick run"
+            " (comcore bench lists them as it runs)",
+        ),
+    ],
+)
+def test_a_suite_or_instance_the_bench_has_not_exits_2_with_one_line_and_writes_nothing(tmp_path, capsys, args, said):
+    from comcore.cli import main
+
+    out = tmp_path / "bench"
+    assert main(["bench", *args, "-o", str(out)]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [said]
+    assert not out.exists()

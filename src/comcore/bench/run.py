@@ -243,6 +243,27 @@ def _in_child(target: Callable[..., None], args: tuple[Any, ...], limit: float) 
     return result
 
 
+#: The suites, in the order a run takes them (see the module docstring).
+SUITES = ("scaling", "open", "paper", "peers", "movingai")
+
+
+def chosen(quick: bool, suites: tuple[str, ...] = (), names: tuple[str, ...] = ()) -> list[Instance]:
+    """The instances of a run: those of ``instances(quick)`` in the ``suites`` named (all if none), and
+    of those the ones ``names`` names (all if none). Raises ``ValueError`` naming what matches nothing:
+    a suite not in :data:`SUITES`, or an instance that is in none of the suites chosen."""
+    for suite in suites:
+        if suite not in SUITES:
+            raise ValueError(f"--suite: no suite {suite!r} (the suites: {', '.join(SUITES)})")
+    picked = [i for i in instances(quick) if not suites or i.suite in suites]
+    known = {i.name for i in picked}
+    for name in names:
+        if name not in known:
+            run = "a quick run" if quick else "a run"
+            where = f"the {' or '.join(suites)} suite{'s' if len(suites) > 1 else ''} of {run}" if suites else run
+            raise ValueError(f"--instance: no instance {name!r} in {where} (comcore bench lists them as it runs)")
+    return [i for i in picked if not names or i.name in names]
+
+
 def run_bench(
     out_dir: str | Path,
     *,
@@ -250,8 +271,12 @@ def run_bench(
     peers: bool = True,
     time_limit: float = 60.0,
     echo: Callable[[str], None] = print,
+    suites: tuple[str, ...] = (),
+    names: tuple[str, ...] = (),
 ) -> list[dict[str, Any]]:
-    """Run every instance (comcore, and the peers where the suite has them); write CSV, markdown, plot."""
+    """Run every instance (comcore, and the peers where the suite has them) — or those of the ``suites``
+    and instance ``names`` given (:func:`chosen`) — and write CSV, markdown, plot."""
+    picked = chosen(quick, suites, names)  # (a name that matches nothing is said before anything is made)
     out = Path(out_dir)
     make_folder(out)  # (a place that cannot be written is said before the minutes of the run, not after)
     rows: list[dict[str, Any]] = []
@@ -275,7 +300,7 @@ def run_bench(
             peer_names = PEERS
         except ImportError:
             echo("pymapf is not installed (pip install 'comcore[bench]'): the peers are left out")
-    for inst in instances(quick):
+    for inst in picked:
         base = {
             "suite": inst.suite,
             "instance": inst.name,
@@ -287,8 +312,9 @@ def run_bench(
         for name, result in _in_turns(inst, solvers, time_limit).items():
             rows.append({**base, "solver": name, **result})
             echo(_line(rows[-1]))
-    _write(out, rows)
-    for target, measured, verdict in targets(rows):
+    partial = len(picked) < sum(1 for _ in instances(quick))
+    _write(out, rows, partial)
+    for target, measured, verdict in targets(rows, partial=partial):
         echo(f"target: {target}: {measured} ({verdict})")
     return rows
 
@@ -334,14 +360,14 @@ def _line(r: dict[str, Any]) -> str:
     )
 
 
-def _write(out: Path, rows: list[dict[str, Any]]) -> None:
+def _write(out: Path, rows: list[dict[str, Any]], partial: bool = False) -> None:
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
     w.writeheader()
     for r in rows:
         w.writerow({k: _fmt(r.get(k)) for k in COLUMNS})
     write_text_atomic(out / "bench.csv", buf.getvalue())
-    write_text_atomic(out / "bench.md", _markdown(rows))
+    write_text_atomic(out / "bench.md", _markdown(rows, partial))
     _plot(out / "bench.png", rows)
 
 
@@ -353,8 +379,11 @@ def _ms(v: Any) -> str:
     return "—" if v is None else f"{1000 * v:.1f}"
 
 
-def targets(rows: list[dict[str, Any]]) -> list[tuple[str, str, str]]:
-    """Issue 5's targets, ``(target, measured, verdict)``, from the rows of one run."""
+def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[str, str, str]]:
+    """Issue 5's targets, ``(target, measured, verdict)``, from the rows of one run — a ``partial``
+    one's (some suites or instances only: ``--suite``, ``--instance``) saying so in each verdict."""
+    if partial:
+        return [(t, m, f"{v}, on this partial run's instances only") for t, m, v in targets(rows)]
     ours = [r for r in rows if r["solver"] == "comcore"]
     out = []
 
@@ -474,18 +503,14 @@ def _memory_target(ours: list[dict[str, Any]]) -> tuple[str, str, str] | None:
     return ("memory linear in the total length of the paths", said, "met" if slope <= MEMORY_SLOPE else "not met")
 
 
-def _markdown(rows: list[dict[str, Any]]) -> str:
+def _markdown(rows: list[dict[str, Any]], partial: bool = False) -> str:
     from comcore.planning import compiled
 
-    lines = [
-        "# comcore bench",
-        "",
-        "## Targets (issue 5), from this run",
-        "",
-        "| target | measured | |",
-        "|---|---|---|",
-    ]
-    lines += [f"| {a} | {b} | {c} |" for a, b, c in targets(rows)]
+    lines = ["# comcore bench", "", "## Targets (issue 5), from this run", ""]
+    if partial:
+        lines += ["A partial run (`--suite`, `--instance`): each target is worked out from the instances run.", ""]
+    lines += ["| target | measured | |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in targets(rows, partial=partial)]
     lines += [
         "",
         "## Every instance",
@@ -589,7 +614,10 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         ax.xaxis.set_minor_formatter("")
         ax.set_xlabel("vessels")
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7, loc="upper left")
+        if ax.get_lines():
+            ax.legend(fontsize=7, loc="upper left")
+        else:  # (a run of some suites only: say so rather than leave the panel blank)
+            ax.text(0.5, 0.5, "not in this run", transform=ax.transAxes, ha="center", va="center", color="gray")
     left.set_ylabel("time to solve (s)")
     fig.tight_layout()
     write_png(path, fig, 120)
