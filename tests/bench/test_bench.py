@@ -40,13 +40,20 @@ def test_a_peer_plan_is_checked_by_our_validator():
 
 
 def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
+    movingai = next(i for i in bench_run.instances(True) if i.suite == "movingai")
+    assert movingai.peers  # (the standard instances are run by the peers too)
+
     def tiny(quick):
         yield bench_run.Instance("scaling", "transit-7-n4", bench_run._transit(1, 7, 4, 0.0), 4, 7, 0.0)
         yield bench_run.Instance("peers", "random-8-n4", bench_run._random_stay(1, 8, 4), 4, 8, 0.0, peers=True)
+        yield movingai
 
     monkeypatch.setattr(bench_run, "instances", tiny)
     rows = bench_run.run_bench(tmp_path, quick=True, time_limit=20, echo=lambda _: None)
     assert {r["solver"] for r in rows} == {"comcore", "comcore-unmended", "lacam", "pibt", "cbs", "wcbs"}
+    on_map = {r["solver"]: r for r in rows if r["suite"] == "movingai"}
+    assert set(on_map) == {"comcore", "comcore-unmended", "lacam", "pibt", "cbs", "wcbs"}
+    assert on_map["lacam"]["solved"] and on_map["lacam"]["conflict_free"]  # (by our validator)
     ours = [r for r in rows if r["solver"] == "comcore"]
     assert all(r["solved"] and r["peak_mb"] > 0 and r["phase1_s"] >= 0 for r in ours)
     from comcore.planning.solver import solve

@@ -164,7 +164,9 @@ def instances(quick: bool) -> Iterator[Instance]:
         maps += (("random-32-32-20.map", "random-32-32-20-random-1.scen"),)
     for map_name, scen in maps:
         for k in (10, 20) if quick else (10, 20, 40, 80):
-            yield Instance("movingai", f"{Path(map_name).stem}-k{k}", _movingai(map_name, scen, k), k, 32, 0.0)
+            yield Instance(
+                "movingai", f"{Path(map_name).stem}-k{k}", _movingai(map_name, scen, k), k, 32, 0.0, peers=True
+            )
 
 
 #: A solve that took less than this is run again under tracemalloc for its peak memory. Tracing costs
@@ -546,8 +548,9 @@ def _yn(v: Any) -> str:
 
 
 def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
-    """Two log-log panels: comcore's scaling on transit traffic (a colour per grid, dotted with
-    land), and the MAPF instances — comcore against each peer, and MovingAI."""
+    """Three log-log panels: comcore's scaling on transit traffic (a colour per grid, dotted with
+    land); random instances of multi-agent path finding, comcore against each peer (and the paper's
+    scenes); the MovingAI instances, comcore against each peer (a line style per map)."""
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -555,9 +558,9 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     from comcore.viz.figure import write_png
 
     done = [r for r in rows if r.get("solved") and r.get("total_s")]
-    fig = Figure(figsize=(11, 4.8))
+    fig = Figure(figsize=(15, 5.2))
     FigureCanvasAgg(fig)
-    left, right = fig.subplots(1, 2, sharey=True)
+    left, middle, right = fig.subplots(1, 3, sharey=True)
     sides = sorted({r["side"] for r in done if r["suite"] == "scaling"})
     colours = colormaps["viridis"]
     for k, side in enumerate(sides):
@@ -580,42 +583,52 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         left.plot(*zip(*pts, strict=True), "D-", color="tab:red", markersize=4, label="256×256, random traffic")
     left.set_title("comcore, transit traffic (and random traffic)", fontsize=10)
     styles = {
-        "comcore": ("o-", "black"),
-        UNMENDED: ("o:", "tab:gray"),
-        "lacam": ("^--", "tab:red"),
-        "pibt": ("v--", "tab:orange"),
-        "cbs": ("s--", "tab:purple"),
-        "wcbs": ("D--", "tab:brown"),
+        "comcore": ("o", "black"),
+        UNMENDED: ("o", "tab:gray"),
+        "lacam": ("^", "tab:red"),
+        "pibt": ("v", "tab:orange"),
+        "cbs": ("s", "tab:purple"),
+        "wcbs": ("D", "tab:brown"),
     }
-    for solver, (style, colour) in styles.items():
+    for solver, (marker, colour) in styles.items():
         pts = sorted((r["vessels"], r["total_s"]) for r in done if r["suite"] == "peers" and r["solver"] == solver)
         if pts:
-            right.plot(*zip(*pts, strict=True), style, color=colour, markersize=4, label=f"{solver}, random 32×32 stay")
-    for k, name in enumerate(sorted({r["instance"].rsplit("-k", 1)[0] for r in done if r["suite"] == "movingai"})):
-        pts = sorted(
-            (r["vessels"], r["total_s"]) for r in done if r["suite"] == "movingai" and r["instance"].startswith(name)
-        )
-        right.plot(
-            *zip(*pts, strict=True),
-            "o:",
-            color=("tab:blue", "tab:cyan")[k % 2],
-            markersize=4,
-            label=f"comcore, MovingAI {name}",
-        )
+            line = "-" if solver == "comcore" else (":" if solver == UNMENDED else "--")
+            middle.plot(*zip(*pts, strict=True), marker + line, color=colour, markersize=4, label=solver)
     paper = [(r["vessels"], r["total_s"]) for r in done if r["suite"] == "paper"]
     if paper:
-        right.plot(*zip(*paper, strict=True), "*", color="tab:green", markersize=8, label="comcore, the paper's scenes")
-    right.set_title("multi-agent path finding instances (peers solve a relaxed problem)", fontsize=10)
-    for ax in (left, right):
+        middle.plot(
+            *zip(*paper, strict=True), "*", color="tab:green", markersize=8, label="comcore, the paper's scenes"
+        )
+    middle.set_title("random 32×32, stay (the peers solve a relaxed problem)", fontsize=10)
+    maps = sorted({r["instance"].rsplit("-k", 1)[0] for r in done if r["suite"] == "movingai"})
+    for m, name in enumerate(maps):
+        for solver, (marker, colour) in styles.items():
+            pts = sorted(
+                (r["vessels"], r["total_s"])
+                for r in done
+                if r["suite"] == "movingai" and r["solver"] == solver and r["instance"].rsplit("-k", 1)[0] == name
+            )
+            if pts:
+                right.plot(
+                    *zip(*pts, strict=True),
+                    marker + ("-", "--", "-.", ":")[m % 4],
+                    color=colour,
+                    markersize=4,
+                    markerfacecolor=colour if m == 0 else "white",
+                    label=f"{solver}, {name}",
+                )
+    right.set_title("MovingAI instances, first k agents, stay (peers relaxed)", fontsize=10)
+    for ax in (left, middle, right):
         ax.set_xscale("log")
         ax.set_yscale("log")
         sizes = sorted({int(x) for line in ax.get_lines() for x in line.get_xdata()})
         ax.set_xticks(sizes, [str(n) for n in sizes])
         ax.xaxis.set_minor_formatter("")
-        ax.set_xlabel("vessels")
+        ax.set_xlabel("vessels" if ax is not right else "agents (k)")
         ax.grid(alpha=0.3, which="both")
         if ax.get_lines():
-            ax.legend(fontsize=7, loc="upper left")
+            ax.legend(fontsize=6.5, loc="upper left", ncol=2 if ax is right else 1)
         else:  # (a run of some suites only: say so rather than leave the panel blank)
             ax.text(0.5, 0.5, "not in this run", transform=ax.transAxes, ha="center", va="center", color="gray")
     left.set_ylabel("time to solve (s)")
