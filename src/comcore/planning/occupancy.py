@@ -63,8 +63,18 @@ class FleetIndex:
         # (-end, vessel) per plan entered, the latest arrival first; stale ones dropped when read (t_static)
         self._by_end: list[tuple[int, str]] = []
         self.mirror: Any = None  # the compiled loops' flat arrays of these plans (fleet_arrays.arrays_of)
+        self._answers: dict[Any, Any] = {}  # the searches made on the plans as they are now (answers())
+        self._answers_at = 0  # the version they were made at
         for vid in sorted(paths or {}):
             self.set(vid, (paths or {})[vid])
+
+    def answers(self) -> dict[Any, Any]:
+        """A memo for answers worked out from the plans as they are now: emptied whenever a plan changes
+        (``version`` moves on), so that it holds only answers of this version (``repair.Work.search``)."""
+        if self._answers_at != self.version:
+            self._answers.clear()
+            self._answers_at = self.version
+        return self._answers
 
     def __contains__(self, vid: str) -> bool:
         return vid in self.tracks

@@ -135,17 +135,38 @@ class Work:
     def search(
         self, planner: SpaceTimePlanner, vessel: Vessel, prefix: Path, *, budget: int | None = None, **kw: Any
     ) -> tuple[Path, int] | None:
-        """``planner.plan`` within what is left (and ``budget``), the expansions counted."""
+        """``planner.plan`` within what is left (and ``budget``), the expansions counted.
+
+        A search asked again on the same plans (the planner's index at the same version) with the
+        same arguments gets the answer it had, its expansions counted as spent all over again (so a
+        limited solve spends as it would): a search is a function of those (the planner leaves out
+        the vessel searched for and reads the rest from the index). Mending rounds ask so where
+        a breach no replan mends is kept and the next round finds the fleet as it left it — 40 000
+        expansions at a time for a vessel with neither a compliant nor a soft plan (MovingAI
+        ``random-32-32-20``, 80 agents: 160 000 of 692 000 expansions, 87 of 387 ms of searches)."""
         left = self.left
         if left is not None:
             budget = left if budget is None else min(budget, left)
+        follow = kw.get("follow")
+        key = None
+        if "reads" not in kw and planner.exclude == vessel.id:
+            key = (vessel.id, prefix, kw.get("strict", True), kw.get("rules", True), kw.get("after", 0), budget)
+            kept = planner.index.answers().get(key)
+            if kept is not None and kept[0] is follow:
+                _, found, spent = kept
+                planner.expansions += spent
+                self.spent += spent
+                return found
         before = planner.expansions
         if self.compiled_searches:
             with compiled.within(True):
                 found = planner.plan(vessel, prefix, budget=budget, **kw)
         else:
             found = planner.plan(vessel, prefix, budget=budget, **kw)
-        self.spent += planner.expansions - before
+        spent = planner.expansions - before
+        self.spent += spent
+        if key is not None:
+            planner.index.answers()[key] = (follow, found, spent)
         return found
 
     def last_resort(self, planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
