@@ -547,6 +547,9 @@ def _yn(v: Any) -> str:
     return "—" if v is None else ("yes" if v else "no")
 
 
+_MAP_LINES = ("-", "--", "-.", ":")  # (the MovingAI panel: a line style per map)
+
+
 def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
     """Three log-log panels: comcore's scaling on transit traffic (a colour per grid, dotted with
     land); random instances of multi-agent path finding, comcore against each peer (and the paper's
@@ -602,6 +605,7 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         )
     middle.set_title("random 32×32, stay (the peers solve a relaxed problem)", fontsize=10)
     maps = sorted({r["instance"].rsplit("-k", 1)[0] for r in done if r["suite"] == "movingai"})
+    labelled: set[str] = set()
     for m, name in enumerate(maps):
         for solver, (marker, colour) in styles.items():
             pts = sorted(
@@ -612,12 +616,13 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
             if pts:
                 right.plot(
                     *zip(*pts, strict=True),
-                    marker + ("-", "--", "-.", ":")[m % 4],
+                    marker + _MAP_LINES[m % len(_MAP_LINES)],
                     color=colour,
                     markersize=4,
                     markerfacecolor=colour if m == 0 else "white",
-                    label=f"{solver}, {name}",
+                    label="_" if solver in labelled else solver,  # (the legend: a solver once, then the maps' lines)
                 )
+                labelled.add(solver)
     right.set_title("MovingAI instances, first k agents, stay (peers relaxed)", fontsize=10)
     for ax in (left, middle, right):
         ax.set_xscale("log")
@@ -627,8 +632,16 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         ax.xaxis.set_minor_formatter("")
         ax.set_xlabel("vessels" if ax is not right else "agents (k)")
         ax.grid(alpha=0.3, which="both")
-        if ax.get_lines():
-            ax.legend(fontsize=6.5, loc="upper left", ncol=2 if ax is right else 1)
+        if ax.get_lines() and ax is right:  # (the solvers by colour, then each map by its line)
+            from matplotlib.lines import Line2D
+
+            handles, labels = ax.get_legend_handles_labels()
+            for m, name in enumerate(maps):
+                handles.append(Line2D([], [], color="gray", linestyle=_MAP_LINES[m % len(_MAP_LINES)]))
+                labels.append(name)
+            ax.legend(handles, labels, fontsize=6.5, loc="lower right", ncol=2)
+        elif ax.get_lines():
+            ax.legend(fontsize=7, loc="upper left")
         else:  # (a run of some suites only: say so rather than leave the panel blank)
             ax.text(0.5, 0.5, "not in this run", transform=ax.transAxes, ha="center", va="center", color="gray")
     left.set_ylabel("time to solve (s)")
