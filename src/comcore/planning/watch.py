@@ -292,7 +292,7 @@ class ProblemWatch:
         k = compiled.loops()  # (numba: imported on first use)
         fleet = k.fleet_arrays.arrays_of(self.index)
         ids, rank = fleet.ids, fleet.rank
-        skipped = k.np.array([rank[w] for w in skip if w in rank], k.np.int64) if skip else _none(k.np)
+        skipped = k.np.array([rank[w] for w in skip if w in rank], k.np.int64) if skip else xy_arrays(())[0]  # (none)
         partners, rows = k.look_kernel.vessel_problems(
             fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last,
             skipped,
@@ -326,16 +326,6 @@ class ProblemWatch:
         self._rows[pair] = problem
         self._at[pair] = problem[1] + (problem[0] == SWAP)
         return (_row_order(a, b, self.index.tracks[a], problem), pair, version)
-
-
-_NONE: list = []  # type: ignore[type-arg]
-
-
-def _none(np):  # type: ignore[no-untyped-def]
-    """An empty int64 array (made once; the kernels only read it): no vessel skipped."""
-    if not _NONE:
-        _NONE.append(np.empty(0, np.int64))
-    return _NONE[0]
 
 
 def _unchanged_until(old: Track, new: Track) -> int:
