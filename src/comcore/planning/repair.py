@@ -150,7 +150,10 @@ class Work:
         follow = kw.get("follow")
         key = None
         if "reads" not in kw and planner.exclude == vessel.id:
-            key = (vessel.id, prefix, kw.get("strict", True), kw.get("rules", True), kw.get("after", 0), budget)
+            key = (
+                vessel.id, prefix, kw.get("strict", True), kw.get("rules", True), kw.get("after", 0), budget,
+                planner.t_static,  # (worked out when the planner was made: every caller's is of these plans)
+            )  # fmt: skip
             kept = planner.index.answers().get(key)
             if kept is not None and kept[0] is follow:
                 _, found, spent = kept
