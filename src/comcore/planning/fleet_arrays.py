@@ -53,8 +53,7 @@ def arrays_of(index: FleetIndex, extent: tuple[int, int] = (1, 1)) -> FleetArray
         mirror.width = max(mirror.x0 + mirror.width, extent[0]) - mirror.x0  # made by a reader with no grid:
         mirror.height = max(mirror.y0 + mirror.height, extent[1]) - mirror.y0  # the grid's cells now too
         mirror._build()
-    if index.dirty or index.horizon != mirror.horizon or not index._built:  # (else in step: most calls)
-        mirror.sync()
+    mirror.sync(index)
     return mirror
 
 
@@ -106,9 +105,10 @@ class FleetArrays:
         self.entry_xs, self.entry_ys = self.xs.reshape(-1), self.ys.reshape(-1)
         self.horizon = index.horizon
 
-    def sync(self) -> None:
-        """Bring the arrays in step with the index: re-enter the vessels it changed."""
-        index = self.index
+    def sync(self, index: FleetIndex | None = None) -> None:
+        """Bring the arrays in step with the index (``index``: it, if the caller holds it — not read
+        through the weak reference then): re-enter the vessels it changed."""
+        index = self.index if index is None else index
         index.ensure_built()
         if not index.dirty and index.horizon == self.horizon:
             return  # (nothing changed since the last sync: most calls)

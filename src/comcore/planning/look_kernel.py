@@ -41,6 +41,7 @@ from comcore.planning.search_kernel import (
 
 __all__ = [
     "BAD_MOVE",
+    "NO_RANKS",
     "course_array",
     "courses",
     "fleet_courses",
@@ -54,6 +55,10 @@ __all__ = [
 
 #: ``courses(...)[0]`` when the plan has a move that is not to a 4-neighbour (``Track`` raises then).
 BAD_MOVE = -2
+
+
+#: No ranks (for a kernel's ``skip``: no vessel left out). Made once; the kernels only read it.
+NO_RANKS = np.empty(0, np.int64)
 
 
 def course_array(courses: list) -> np.ndarray:  # type: ignore[type-arg]

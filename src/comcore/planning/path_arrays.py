@@ -106,7 +106,7 @@ def xy_arrays(path: Path) -> tuple[Any, Any]:
     found = _noted(path)
     if found is not None:
         return found
-    if not path:  # (a search with no plan to resume asks for this one, the watch for no vessel: made once)
+    if not path:  # (a search with no plan to resume asks for this one: made once)
         if not _EMPTY:
             _EMPTY.extend(_laid_out(((),)))
         return _EMPTY[0], _EMPTY[1]

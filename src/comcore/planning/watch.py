@@ -292,7 +292,7 @@ class ProblemWatch:
         k = compiled.loops()  # (numba: imported on first use)
         fleet = k.fleet_arrays.arrays_of(self.index)
         ids, rank = fleet.ids, fleet.rank
-        skipped = k.np.array([rank[w] for w in skip if w in rank], k.np.int64) if skip else xy_arrays(())[0]  # (none)
+        skipped = k.np.array([rank[w] for w in skip if w in rank], k.np.int64) if skip else k.look_kernel.NO_RANKS
         partners, rows = k.look_kernel.vessel_problems(
             fleet.kernel_args(), fleet.kernel_sizes(), self.index.stay, rank[v], *tr.arrays(), tr.end, first, last,
             skipped,
