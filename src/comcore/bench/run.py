@@ -253,10 +253,15 @@ def chosen(quick: bool, suites: tuple[str, ...] = (), names: tuple[str, ...] = (
     """The instances of a run: those of ``instances(quick)`` in the ``suites`` named (all if none), and
     of those the ones ``names`` names (all if none). Raises ``ValueError`` naming what matches nothing:
     a suite not in :data:`SUITES`, or an instance that is in none of the suites chosen."""
+    return _picked(list(instances(quick)), quick, suites, names)
+
+
+def _picked(every: list[Instance], quick: bool, suites: tuple[str, ...], names: tuple[str, ...]) -> list[Instance]:
+    """:func:`chosen` from ``every`` instance of the run."""
     for suite in suites:
         if suite not in SUITES:
             raise ValueError(f"--suite: no suite {suite!r} (the suites: {', '.join(SUITES)})")
-    picked = [i for i in instances(quick) if not suites or i.suite in suites]
+    picked = [i for i in every if not suites or i.suite in suites]
     known = {i.name for i in picked}
     for name in names:
         if name not in known:
@@ -278,7 +283,8 @@ def run_bench(
 ) -> list[dict[str, Any]]:
     """Run every instance (comcore, and the peers where the suite has them) — or those of the ``suites``
     and instance ``names`` given (:func:`chosen`) — and write CSV, markdown, plot."""
-    picked = chosen(quick, suites, names)  # (a name that matches nothing is said before anything is made)
+    every = list(instances(quick))
+    picked = _picked(every, quick, suites, names)  # (a name that matches nothing is said before anything is made)
     out = Path(out_dir)
     make_folder(out)  # (a place that cannot be written is said before the minutes of the run, not after)
     rows: list[dict[str, Any]] = []
@@ -314,7 +320,7 @@ def run_bench(
         for name, result in _in_turns(inst, solvers, time_limit).items():
             rows.append({**base, "solver": name, **result})
             echo(_line(rows[-1]))
-    partial = len(picked) < sum(1 for _ in instances(quick))
+    partial = len(picked) < len(every)
     _write(out, rows, partial)
     for target, measured, verdict in targets(rows, partial=partial):
         echo(f"target: {target}: {measured} ({verdict})")
