@@ -1,4 +1,5 @@
-"""The check the solution-list tests share: a plan solved, valid, safe, and honest about its breaches."""
+"""The checks the solution-list tests share: a plan solved, valid, safe, and honest about its breaches;
+and what a solve answered, to compare two ways of reaching it."""
 
 from comcore.planning.close_quarters import judge_plan
 from comcore.planning.conflicts import iter_conflicts
@@ -14,3 +15,14 @@ def assert_sound(sc, sol):
     breached = [e for e in judge_plan(sc, sol.paths) if e.judged and not e.compliant]
     assert len(sol.departures) == len(breached)
     assert all(any(s.removed != s.inserted for s in n.splices) for n in sol.nodes if n.encounter is not None)
+
+
+def answer_of(solution):
+    """What a solve answered, whole: its status, plans, encounters, departures and reasons."""
+    return (
+        solution.status,
+        solution.paths,
+        [e.to_dict() for e in solution.encounters],
+        [d.to_dict() for d in solution.departures],
+        [u.to_dict() for u in solution.unresolved],
+    )

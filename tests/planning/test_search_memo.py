@@ -8,6 +8,8 @@ from comcore.planning.occupancy import FleetIndex
 from comcore.planning.solver import solve
 from comcore.planning.spacetime import SpaceTimePlanner
 
+from .soundness import answer_of
+
 
 def test_the_memo_holds_only_answers_of_the_plans_as_they_are():
     index = FleetIndex(AtGoal.LEAVE, {"a": None, "b": None}, {"a": ((0, 0), (1, 0)), "b": ((5, 5), (5, 4))})
@@ -18,16 +20,6 @@ def test_the_memo_holds_only_answers_of_the_plans_as_they_are():
     index.answers()["k"] = 2
     index.remove("b")
     assert index.answers() == {}
-
-
-def _answer(solution):
-    return (
-        solution.status,
-        solution.paths,
-        [e.to_dict() for e in solution.encounters],
-        [d.to_dict() for d in solution.departures],
-        [u.to_dict() for u in solution.unresolved],
-    )
 
 
 @pytest.fixture(scope="module")
@@ -47,11 +39,11 @@ def test_answers_given_again_change_no_plan_and_spend_what_the_search_did(crowd,
         return plan(self, vessel, prefix, **kw)
 
     monkeypatch.setattr(SpaceTimePlanner, "plan", counted)
-    kept = _answer(solve(crowd, max_expansions=limit))
+    kept = answer_of(solve(crowd, max_expansions=limit))
     with_memo = len(searched)
     searched.clear()
     monkeypatch.setattr(FleetIndex, "answers", lambda self: {})  # (nothing kept: every search made)
-    fresh = _answer(solve(crowd, max_expansions=limit))
+    fresh = answer_of(solve(crowd, max_expansions=limit))
     assert kept == fresh  # the same plan, or the same place where the limit stopped it
     if limit is None:
         assert kept[0] == "solved" and with_memo < len(searched)  # (and some searches not made again)

@@ -84,13 +84,22 @@ def loops() -> SimpleNamespace:
     the hot callers run it tens of times a small solve (the paper's ten vessels: ~2 %)."""
     import numpy as np
 
-    from comcore.planning import astar_kernel, fleet_arrays, look_kernel, quick_checks, quick_kernel, search_kernel
+    from comcore.planning import (
+        astar_kernel,
+        fleet_arrays,
+        look_kernel,
+        moorings_kernel,
+        quick_checks,
+        quick_kernel,
+        search_kernel,
+    )
 
     return SimpleNamespace(
         np=np,
         astar_kernel=astar_kernel,
         fleet_arrays=fleet_arrays,
         look_kernel=look_kernel,
+        moorings_kernel=moorings_kernel,
         quick_checks=quick_checks,
         quick_kernel=quick_kernel,
         search_kernel=search_kernel,

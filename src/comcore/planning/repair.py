@@ -53,7 +53,7 @@ at most ``n`` of those between two of these resets.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 from itertools import compress
 from operator import ne
@@ -68,6 +68,7 @@ from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.last_resorts import LastResorts
+from comcore.planning.moorings import PROVE_AFTER
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem, Situation, conflict_situation, episode_situation
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
@@ -122,6 +123,9 @@ class Work:
         self.last_resorts: LastResorts | None = None
         #: The vessel orders the fleet plan tried (set by `_prioritised`; for the reason of a failure).
         self.orders_tried = 0
+        #: The vessels one of whose searches came back empty after `moorings.PROVE_AFTER` expansions
+        #: or more: before each later search of theirs, a proof that she is shut in (`no_plan`).
+        self.hard: set[str] = set()
 
     @property
     def left(self) -> int | None:
@@ -170,7 +174,25 @@ class Work:
         self.spent += spent
         if key is not None:
             planner.index.answers()[key] = (follow, found, spent)
+        if found is None and spent >= PROVE_AFTER:
+            self.hard.add(vessel.id)
         return found
+
+    def no_plan(self, planner: SpaceTimePlanner, vessel: Vessel, prefixes: Iterable[Path]) -> bool:
+        """Whether no search for ``vessel`` from any of ``prefixes`` can find a plan, proven without
+        one (:mod:`.moorings`: her goal shut off by the vessels moored on theirs), so that a caller
+        who uses only what they find may skip them all. Tried only in a solve with no limit (a
+        limited one counts the expansions the searches would spend) and only for the vessels in
+        :attr:`hard` (elsewhere the proof costs more than it saves); ``False`` says nothing.
+
+        ``random-32-32-20`` with 80 agents: 7 searches of 20 000 expansions or more skipped for a
+        vessel whose only way into her goal's pocket is a goal another moors on."""
+        if self.limit is not None or vessel.id not in self.hard or planner.exclude != vessel.id:
+            return False
+        if self.compiled_searches:
+            with compiled.within(True):
+                return all(planner.shut_in(vessel, p) for p in prefixes)
+        return all(planner.shut_in(vessel, p) for p in prefixes)
 
     def last_resort(self, planner: SpaceTimePlanner, vessel: Vessel) -> tuple[Path, int] | None:
         """The shortest safe plan from ``vessel``'s start, the rules left out of the search and its
@@ -557,7 +579,10 @@ def _replan(
     if not compliant:
         return _fewest_breaches(planner, vessel, work, last_resort=last_resort)
     own = paths[vessel.id]
-    for t_from in _starts(entry, len(own) - 1):
+    starts = _starts(entry, len(own) - 1)
+    if work.no_plan(planner, vessel, (own[: t + 1] for t in starts)):
+        return None  # (each of the searches below would find nothing)
+    for t_from in starts:
         left = STRICT_BUDGET - planner.expansions
         if left <= 0:
             break
@@ -583,6 +608,8 @@ def _fewest_breaches(
 ) -> tuple[Path, int] | None:
     """From the start: the safe plan with the fewest breaches within :data:`SOFT_BUDGET`, else (with
     ``last_resort``) the shortest safe plan (the rules left out of the search, its breaches counted)."""
+    if work.no_plan(planner, vessel, ((vessel.start,),)):
+        return None  # (neither search below would find a plan)
     found = work.search(planner, vessel, (vessel.start,), strict=False, budget=SOFT_BUDGET)
     return found or (work.last_resort(planner, vessel) if last_resort else None)
 
@@ -608,8 +635,12 @@ def _prioritised(scenario: Scenario, vessels: Mapping[str, Vessel], work: Work |
         failed = None
         for vid in order:
             planner = SpaceTimePlanner(scenario.grid, index, headings, scenario.at_goal, exclude=vid)
-            found = work.search(planner, vessels[vid], (vessels[vid].start,), strict=True, budget=STRICT_BUDGET)
-            found = found or _fewest_breaches(planner, vessels[vid], work)
+            start = (vessels[vid].start,)
+            if work.no_plan(planner, vessels[vid], (start,)):
+                found = None  # (no search from her start would find a plan)
+            else:
+                found = work.search(planner, vessels[vid], start, strict=True, budget=STRICT_BUDGET)
+                found = found or _fewest_breaches(planner, vessels[vid], work)
             if work.out and found is None:
                 return None
             if found is None:

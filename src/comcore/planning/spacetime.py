@@ -56,7 +56,7 @@ from comcore.model.geometry import DELTAS, HEADING_OF_DELTA, Cell, Heading
 from comcore.model.grid import Grid
 from comcore.model.scenario import AtGoal
 from comcore.model.vessel import Vessel
-from comcore.planning import compiled, path_arrays
+from comcore.planning import compiled, moorings, path_arrays
 from comcore.planning.close_quarters import CODE_OF_TURN, NOT_JUDGED, step_violations
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.tracks import Track, xy_arrays
@@ -339,6 +339,22 @@ class SpaceTimePlanner:
         path = prefix + tuple(zip(xs[t0 + 1 :].tolist(), ys[t0 + 1 :].tolist(), strict=True))  # (tuples made in C)
         path_arrays.note(path, xs, ys)  # (the index and the watch read them next)
         return path, int(breaches)
+
+    def shut_in(self, vessel: Vessel, prefix: Path) -> bool:
+        """Whether no search from the end of ``prefix`` can find ``vessel`` a plan, whatever its
+        rules and budget, because the vessels moored on their goals (under ``stay``) shut her goal
+        off (:mod:`.moorings`; ``False`` says nothing). Compiled where the searches are."""
+        if not self.stay:
+            return False
+        (sx, sy), t0, (gx, gy) = prefix[-1], len(prefix) - 1, vessel.goal
+        if compiled.on():
+            k = compiled.loops()
+            fleet = k.fleet_arrays.arrays_of(self.index, (self.grid.width, self.grid.height))
+            me = fleet.rank[self.exclude] if self.exclude is not None else -1
+            water = k.fleet_arrays.water_of(self.grid)
+            return bool(k.moorings_kernel.shut_in(water, fleet.xs, fleet.ys, fleet.ends, me, sx, sy, t0, gx, gy))
+        close = moorings.closures({v: tr.path for v, tr in self.index.tracks.items()}, self.exclude)
+        return moorings.shut_in(self.grid.is_water, close, (sx, sy), t0, (gx, gy))
 
     def breaches_from_start(self, vessel: Vessel, path: Path) -> int:
         """The breaches a search from ``vessel``'s start with the rules left out counts along its plan
