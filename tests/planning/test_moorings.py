@@ -40,6 +40,16 @@ def test_the_walk_finds_a_goal_shut_off_and_only_that(close, t0, shut):
     assert moorings.shut_in(POCKET.is_water, close, (0, 2), t0, (5, 0)) is shut
 
 
+def test_a_dead_end_has_one_way_in_at_most():
+    assert moorings.dead_end(POCKET.is_water, (5, 0))  # (the pocket's end)
+    assert moorings.dead_end(
+        POCKET.is_water, (0, 2)
+    )  # (the row's west end: land to the south, off the grid to the west)
+    assert not moorings.dead_end(POCKET.is_water, (2, 2))
+    assert not moorings.dead_end(POCKET.is_water, (5, 1))  # (the mouth: the row and the pocket)
+    assert not moorings.dead_end(Grid(3, 3).is_water, (0, 0))  # (a corner of open water: two ways)
+
+
 def test_a_vessel_at_her_goal_is_never_shut_in():
     assert moorings.shut_in(POCKET.is_water, {(5, 1): 0}, (5, 0), 3, (5, 0)) is False
 
@@ -111,10 +121,10 @@ def test_the_searches_skipped_change_no_plan(monkeypatch, loops):
         monkeypatch.setattr(repair, "PROVE_AFTER", 1)  # (the proof before every search once one found nothing)
         proven = [answer_of(solve(s)) for s in scenes]
         assert skipped  # (some searches were skipped)
-        monkeypatch.setattr(repair, "PROVE_AFTER", 10**18)  # (never)
-        skipped.clear()
+        monkeypatch.setattr(
+            repair.Work, "no_plan", lambda self, planner, vessel, prefixes: False
+        )  # (every search made)
         searched = [answer_of(solve(s)) for s in scenes]
-        assert not skipped
     assert proven == searched
 
 

@@ -17,9 +17,10 @@ cell; a cell she cannot enter at that step she can never enter. If the walk cann
 no search from ``start`` at ``t0`` finds a plan, whatever its rules or budget: ``shut_in`` is
 ``True`` only then (``False`` says nothing).
 
-The repair runs the proof only for a vessel one of whose searches has already come back empty
-after :data:`PROVE_AFTER` expansions, and skips only searches whose result alone is used
-(:meth:`~comcore.planning.repair.Work.no_plan`): the plans are the same as with every search run.
+The repair runs the proof only for a vessel whose goal is a :func:`dead_end` or one of whose
+searches has already come back empty after :data:`PROVE_AFTER` expansions, and skips only searches
+whose result alone is used (:meth:`~comcore.planning.repair.Work.no_plan`): the plans are the same
+as with every search run.
 
 This module is the reference (plain Python, from the fleet index's plans); the solution list's
 compiled searches use :func:`comcore.planning.moorings_kernel.shut_in`, the same walk on the fleet
@@ -33,7 +34,7 @@ from collections.abc import Callable, Mapping
 
 from comcore.model.geometry import Cell
 
-__all__ = ["PROVE_AFTER", "closures", "shut_in"]
+__all__ = ["PROVE_AFTER", "closures", "dead_end", "shut_in"]
 
 #: A vessel one of whose searches found nothing after this many expansions (~1 ms) is proven shut
 #: in (or not) before each later search of the solve: the proof costs a walk over her reachable
@@ -41,6 +42,12 @@ __all__ = ["PROVE_AFTER", "closures", "shut_in"]
 PROVE_AFTER = 1_000
 
 _STEPS = ((0, 1), (1, 0), (0, -1), (-1, 0))
+
+
+def dead_end(water: Callable[[Cell], bool], cell: Cell) -> bool:
+    """Whether ``cell`` has one water cell beside it at most: one mooring there shuts it off."""
+    x, y = cell
+    return sum(water((x + dx, y + dy)) for dx, dy in _STEPS) <= 1
 
 
 def closures(plans: Mapping[str, tuple[Cell, ...]], exclude: str | None) -> dict[Cell, int]:

@@ -68,7 +68,7 @@ from comcore.planning import compiled, path_arrays
 from comcore.planning.close_quarters import tracks_for
 from comcore.planning.conflicts import earliest_conflict
 from comcore.planning.last_resorts import LastResorts
-from comcore.planning.moorings import PROVE_AFTER
+from comcore.planning.moorings import PROVE_AFTER, dead_end
 from comcore.planning.occupancy import FleetIndex
 from comcore.planning.problems import Problem, Situation, conflict_situation, episode_situation
 from comcore.planning.resolve import Resolution, resolve, resolve_swap
@@ -123,8 +123,9 @@ class Work:
         self.last_resorts: LastResorts | None = None
         #: The vessel orders the fleet plan tried (set by `_prioritised`; for the reason of a failure).
         self.orders_tried = 0
-        #: The vessels one of whose searches came back empty after `moorings.PROVE_AFTER` expansions
-        #: or more: before each later search of theirs, a proof that she is shut in (`no_plan`).
+        #: The vessels whose searches are worth a proof that she is shut in first (`no_plan`): those
+        #: one of whose searches came back empty after `moorings.PROVE_AFTER` expansions or more,
+        #: and (set by `repair`, under stay) those whose goal is a dead end.
         self.hard: set[str] = set()
 
     @property
@@ -185,7 +186,7 @@ class Work:
         limited one counts the expansions the searches would spend) and only for the vessels in
         :attr:`hard` (elsewhere the proof costs more than it saves); ``False`` says nothing.
 
-        ``random-32-32-20`` with 80 agents: 7 searches of 20 000 expansions or more skipped for a
+        ``random-32-32-20`` with 80 agents: 8 searches of 20 000 expansions or more skipped for a
         vessel whose only way into her goal's pocket is a goal another moors on."""
         if self.limit is not None or vessel.id not in self.hard or planner.exclude != vessel.id:
             return False
@@ -233,6 +234,8 @@ def repair(
     (:class:`Work`)."""
     work = Work(max_expansions, compiled_searches=compiled_searches)
     vessels = {v.id: v for v in scenario.vessels}
+    if scenario.at_goal is AtGoal.STAY and scenario.grid.obstacles:
+        work.hard = {v.id for v in scenario.vessels if dead_end(scenario.grid.is_water, v.goal)}
     paths = dict(initial)
     certified: set[str] = set()
     nodes: list[Node] = []
