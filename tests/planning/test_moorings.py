@@ -90,8 +90,9 @@ def test_the_compiled_walk_answers_as_the_reference_and_never_shuts_in_a_vessel_
         with compiled.within(False):
             reference = planner.shut_in(me, prefix)
         assert planner.shut_in(me, prefix) is reference
-        if reference:  # the search, with the rules left out and budget enough to fill the grid, finds nothing
+        if reference:  # the search with the rules left out finds nothing, its budget not spent: there is none
             assert planner.plan(me, prefix, strict=False, rules=False, budget=10**6) is None
+            assert planner.expansions < 10**6
         answers.append(reference)
     assert 10 <= sum(answers) <= len(answers) - 10  # (both answers given, often)
 
