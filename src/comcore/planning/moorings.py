@@ -32,7 +32,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable, Mapping
 
-from comcore.model.geometry import Cell
+from comcore.model.geometry import DELTAS, Cell
 
 __all__ = ["PROVE_AFTER", "closures", "dead_end", "shut_in"]
 
@@ -41,13 +41,11 @@ __all__ = ["PROVE_AFTER", "closures", "dead_end", "shut_in"]
 #: cells (~5 µs on 32 × 32), worth it only where a search may be long.
 PROVE_AFTER = 1_000
 
-_STEPS = ((0, 1), (1, 0), (0, -1), (-1, 0))
-
 
 def dead_end(water: Callable[[Cell], bool], cell: Cell) -> bool:
     """Whether ``cell`` has one water cell beside it at most: one mooring there shuts it off."""
     x, y = cell
-    return sum(water((x + dx, y + dy)) for dx, dy in _STEPS) <= 1
+    return sum(water((x + dx, y + dy)) for dx, dy in DELTAS) <= 1
 
 
 def closures(plans: Mapping[str, tuple[Cell, ...]], exclude: str | None) -> dict[Cell, int]:
@@ -73,7 +71,7 @@ def shut_in(water: Callable[[Cell], bool], close: Mapping[Cell, int], start: Cel
     while todo:  # (each cell is queued once at most: bounded by the grid)
         cell = todo.popleft()
         t = step[cell] + 1
-        for dx, dy in _STEPS:
+        for dx, dy in DELTAS:
             n = (cell[0] + dx, cell[1] + dy)
             if n in step or not water(n):
                 continue

@@ -10,9 +10,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from comcore.model.geometry import DELTAS
+
 __all__ = ["shut_in"]
 
 _OPEN = np.iinfo(np.int32).max  # (a cell no mooring closes)
+_DX, _DY = tuple(dx for dx, _ in DELTAS), tuple(dy for _, dy in DELTAS)
 
 
 @njit(cache=True)
@@ -42,8 +45,7 @@ def shut_in(water, xs, ys, ends, me, sx, sy, t0, gx, gy):  # type: ignore[no-unt
         head += 1
         x, y = k % width, k // width
         for d in range(4):
-            nx = x + (1 if d == 1 else (-1 if d == 3 else 0))
-            ny = y + (1 if d == 0 else (-1 if d == 2 else 0))
+            nx, ny = x + _DX[d], y + _DY[d]
             if nx < 0 or ny < 0 or nx >= width or ny >= height or not water[nx, ny]:
                 continue
             n = ny * width + nx
