@@ -123,6 +123,26 @@ def test_targets_are_worked_out_from_the_rows():
     assert verdicts["the paper's 7×7 scenes under 1 ms in-process"] == "met"
 
 
+def test_the_paper_target_is_judged_on_comcore_and_says_the_literal_method_beside_it():
+    rows = [_row("paper", "comcore", 2, 0.0004), {**_row("paper", "comcore", 10, 0.002), "instance": "paper-ten"}]
+    literal = [_row("paper", bench_run.LITERAL, 2, 0.0001), {**_row("paper", bench_run.LITERAL, 10, 0.0006)}]
+    literal[1]["instance"] = "paper-ten"
+    said = {t: (m, v) for t, m, v in bench_run.targets(rows + literal)}["the paper's 7×7 scenes under 1 ms in-process"]
+    assert said == (
+        "1 of 2 under 1 ms; slowest paper-ten 2.0 ms (the paper's literal method, comcore-paper: 2 of 2 under 1 ms; "
+        "slowest paper-ten 0.6 ms)",
+        "not met",  # (judged on comcore: the literal method's figures are said, not counted)
+    )
+    literal[1].update(solved=False, total_s=None)  # the literal method stopped by a gap of SPEC §3
+    rows[1]["total_s"] = 0.0009
+    said = {t: (m, v) for t, m, v in bench_run.targets(rows + literal)}["the paper's 7×7 scenes under 1 ms in-process"]
+    assert said == (
+        "2 of 2 under 1 ms; slowest paper-ten 0.9 ms (the paper's literal method, comcore-paper: 1 of 2 under 1 ms; "
+        "slowest paper-ten not solved)",
+        "met",
+    )
+
+
 @pytest.mark.parametrize(
     ("peaks", "verdict"),
     [
@@ -187,7 +207,7 @@ def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(m
     times |= {"pibt": [9.0], "cbs": [None]}
 
     def fake(target, args, limit):
-        name = ("comcore" if args[1] is None else bench_run.UNMENDED) if target is bench_run._ours else args[0]
+        name = args[1] if target is bench_run._ours else args[0]
         k = sum(1 for c in calls if c == name)
         calls.append(name)
         t = times[name][k]
@@ -241,11 +261,17 @@ def test_a_run_of_some_suites_or_instances_runs_those_and_says_its_targets_are_p
 
     monkeypatch.setattr(bench_run, "instances", tiny)
     rows = bench_run.run_bench(tmp_path, suites=("paper",), time_limit=20, echo=lambda _: None)
-    assert [(r["instance"], r["solver"]) for r in rows] == [("paper-crossing", "comcore")]
+    # (the paper's scenes: comcore, and the paper's literal method beside it)
+    assert [(r["instance"], r["solver"]) for r in rows] == [
+        ("paper-crossing", "comcore"),
+        ("paper-crossing", "comcore-paper"),
+    ]
+    literal = rows[1]
+    assert literal["solved"] and literal["departures"] is None and literal["iterations"] == 1
     md = (tmp_path / "bench.md").read_text()
     assert "A partial run" in md and "on this partial run's instances only |" in md
     whole = bench_run.run_bench(tmp_path / "all", time_limit=20, echo=lambda _: None)
-    assert len(whole) == 2 and "partial" not in (tmp_path / "all" / "bench.md").read_text()
+    assert len(whole) == 3 and "partial" not in (tmp_path / "all" / "bench.md").read_text()
 
 
 @pytest.mark.parametrize(

@@ -180,15 +180,24 @@ TRACED_UNDER_S = 30.0
 #: (``solve(mending_rounds=0)``, docs/colregs.md step 4): the plans of before session 24, which
 #: the issue's target was first met with; the rounds cost dense traffic about a quarter.
 UNMENDED = "comcore-unmended"
+#: The paper suite also times the paper's literal method (``solve(method="paper")``, SPEC §2) on
+#: its own scenes: what the paper's claim of very low computation measures, beside what comcore's
+#: extensions (close-quarters judgement, replans, the rounds of mending) cost on top of it. The
+#: target is judged on comcore; the literal method's figures are said beside it.
+LITERAL = "comcore-paper"
+#: comcore's own solvers in a run (each timed in a child by :func:`_ours`).
+OURS = ("comcore", UNMENDED, LITERAL)
 
 
-def _ours(sc: Scenario, rounds: int | None, queue: Any) -> None:
+def _ours(sc: Scenario, solver: str, queue: Any) -> None:
+    """Time ``solver`` (one of :data:`OURS`) on ``sc`` and put its row on ``queue``."""
     from comcore.errors import NoPathError
     from comcore.planning.solver import solve
     from comcore.planning.validate import validate_plan
 
+    how: dict[str, Any] = {UNMENDED: {"mending_rounds": 0}, LITERAL: {"method": "paper"}}.get(solver, {})
     try:
-        total, sol = best_of(lambda: solve(sc, mending_rounds=rounds))
+        total, sol = best_of(lambda: solve(sc, **how))
     except NoPathError as exc:
         queue.put({"solved": False, "note": f"no path: {exc}"})
         return
@@ -199,7 +208,7 @@ def _ours(sc: Scenario, rounds: int | None, queue: Any) -> None:
         "phase2_s": sol.timing["phase2_s"],
         "iterations": sol.iterations,
         "steps_added": sum(sol.steps_added().values()),
-        "departures": len(sol.departures),
+        "departures": None if solver == LITERAL else len(sol.departures),  # (the literal method looks for none)
         "path_cells": sum(len(p) for p in sol.paths.values()),
         "conflict_free": sol.solved and not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()),
         "motion_valid": sol.solved,
@@ -209,7 +218,7 @@ def _ours(sc: Scenario, rounds: int | None, queue: Any) -> None:
     queue.put({**row, "more": traced})  # the timing is safe even if the traced run below is stopped
     if traced:
         tracemalloc.start()
-        solve(sc, mending_rounds=rounds)
+        solve(sc, **how)
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         queue.put(row)
@@ -316,7 +325,7 @@ def run_bench(
             "side": inst.side,
             "land": inst.land,
         }
-        solvers = ("comcore", UNMENDED, *peer_names) if inst.peers else ("comcore",)
+        solvers = ("comcore", UNMENDED, *peer_names) if inst.peers else _ours_on(inst)
         for name, result in _in_turns(inst, solvers, time_limit).items():
             rows.append({**base, "solver": name, **result})
             echo(_line(rows[-1]))
@@ -336,6 +345,11 @@ PEER_ROUNDS = 3
 ROUND_AGAIN_S = 5.0
 
 
+def _ours_on(inst: Instance) -> tuple[str, ...]:
+    """comcore's solvers run on an instance without peers: the paper's scenes are also solved by its literal method."""
+    return ("comcore", LITERAL) if inst.suite == "paper" else ("comcore",)
+
+
 def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[str, dict[str, Any]]:
     """Each of ``solvers`` on ``inst`` in a child, in turn, :data:`PEER_ROUNDS` rounds when there are
     peers; each one's best round (a failed or slow one is not run again)."""
@@ -351,8 +365,8 @@ def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[st
             kept = best.get(name)
             if kept is not None and not (kept.get("solved") and kept["total_s"] < ROUND_AGAIN_S):
                 continue
-            if name in ("comcore", UNMENDED):
-                result = _in_child(_ours, (sc, 0 if name == UNMENDED else None), limit)
+            if name in OURS:
+                result = _in_child(_ours, (sc, name), limit)
             else:
                 result = _in_child(_peer, (name, sc, limit), limit)
             if kept is None or (result.get("solved") and result["total_s"] < kept["total_s"]):
@@ -363,7 +377,7 @@ def _in_turns(inst: Instance, solvers: tuple[str, ...], limit: float) -> dict[st
 def _line(r: dict[str, Any]) -> str:
     t = r.get("total_s")
     return (
-        f"  {r['suite']:<9} {r['instance']:<28} {r['solver']:<8} "
+        f"  {r['suite']:<9} {r['instance']:<28} {r['solver']:<16} "
         f"{'solved' if r.get('solved') else 'FAILED'} {'' if t is None else f'{t * 1000:9.1f} ms'} {r.get('note', '')}"
     )
 
@@ -457,19 +471,27 @@ def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[
     paper = [r for r in ours if r["suite"] == "paper"]
     if paper:
         slow = [r for r in paper if time_of(r) is None or time_of(r) >= 0.001]
-        worst = max(paper, key=lambda r: time_of(r) or float("inf"))
-        out.append(
-            (
-                "the paper's 7×7 scenes under 1 ms in-process",
-                f"{len(paper) - len(slow)} of {len(paper)} under 1 ms; "
-                f"slowest {worst['instance']} {_ms(time_of(worst))} ms",
-                "met" if not slow else "not met",
+        measured = f"{len(paper) - len(slow)} of {len(paper)} under 1 ms; slowest {_slowest(paper)}"
+        literal = [r for r in rows if r["solver"] == LITERAL and r["suite"] == "paper"]
+        if literal:
+            fast = [r for r in literal if time_of(r) is not None and time_of(r) < 0.001]
+            measured += (
+                f" (the paper's literal method, {LITERAL}: {len(fast)} of {len(literal)} under 1 ms; "
+                f"slowest {_slowest(literal)})"
             )
-        )
+        out.append(("the paper's 7×7 scenes under 1 ms in-process", measured, "met" if not slow else "not met"))
     memory = _memory_target(ours)
     if memory is not None:
         out.append(memory)
     return out
+
+
+def _slowest(rows: list[dict[str, Any]]) -> str:
+    """The slowest of ``rows`` (an unsolved one first), named with its time: for the targets."""
+    worst = max(rows, key=lambda r: r["total_s"] if r.get("solved") and r.get("total_s") is not None else float("inf"))
+    if not worst.get("solved"):
+        return f"{worst['instance']} not solved"
+    return f"{worst['instance']} {_ms(worst['total_s'])} ms"
 
 
 #: The memory target is judged on the instances whose plans have at least this many cells in all,
@@ -530,6 +552,8 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False) -> str:
         "swap); *motion-valid* also requires comcore's motion rule (no reversal, holds reported).",
         f"On the peers instances, *{UNMENDED}* is comcore without its rounds of mending a finished plan's",
         "breaches (`solve --mending-rounds 0`): quicker in dense traffic, with more Rule 2(b) departures.",
+        f"On the paper's scenes, *{LITERAL}* is the paper's literal method (`solve --method paper`): it",
+        "judges no close quarters, so looks for no Rule 2(b) departures, and stops where SPEC §3's gaps stop it.",
         "",
         "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
         " Rule 2(b) departures | path cells | peak MB | conflict-free | motion-valid | note |",
@@ -540,13 +564,17 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False) -> str:
         lines.append(
             f"| {r['suite']} | {r['instance']} | {r['solver']} | {r['vessels']} | {'yes' if r.get('solved') else 'no'} "
             f"| {_ms(r.get('total_s'))} | {_ms(r.get('phase1_s'))} | {_ms(r.get('phase2_s'))} "
-            f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {r.get('departures', '—')} "
+            f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {_dash(r.get('departures'))} "
             f"| {r.get('path_cells', '—')} "
             f"| {'—' if peak is None else f'{peak:.1f}'} | {_yn(r.get('conflict_free'))} "
             f"| {_yn(r.get('motion_valid'))} "
             f"| {r.get('note', '')} |"
         )
     return "\n".join(lines) + "\n"
+
+
+def _dash(v: Any) -> Any:
+    return "—" if v is None else v
 
 
 def _yn(v: Any) -> str:
@@ -604,11 +632,13 @@ def _plot(path: Path, rows: list[dict[str, Any]]) -> None:
         if pts:
             line = "-" if solver == "comcore" else (":" if solver == UNMENDED else "--")
             middle.plot(*zip(*pts, strict=True), marker + line, color=colour, markersize=4, label=solver)
-    paper = [(r["vessels"], r["total_s"]) for r in done if r["suite"] == "paper"]
-    if paper:
-        middle.plot(
-            *zip(*paper, strict=True), "*", color="tab:green", markersize=8, label="comcore, the paper's scenes"
-        )
+    for solver, colour, label in (
+        ("comcore", "tab:green", "comcore, the paper's scenes"),
+        (LITERAL, "tab:olive", "the paper's literal method, its scenes"),
+    ):
+        paper = [(r["vessels"], r["total_s"]) for r in done if r["suite"] == "paper" and r["solver"] == solver]
+        if paper:
+            middle.plot(*zip(*paper, strict=True), "*", color=colour, markersize=8, label=label)
     middle.set_title("random 32×32, stay (the peers solve a relaxed problem)", fontsize=10)
     maps = sorted({r["instance"].rsplit("-k", 1)[0] for r in done if r["suite"] == "movingai"})
     labelled: set[str] = set()
