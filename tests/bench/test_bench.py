@@ -63,6 +63,10 @@ def test_bench_writes_csv_markdown_and_plot(tmp_path, monkeypatch):
     assert len(table) == len(rows) and "peak_mb" in table[0] and "departures" in table[0]
     md = (tmp_path / "bench.md").read_text()
     assert "relaxed" in md and "| peers | random-8-n4 | lacam |" in md
+    import platform
+
+    said = next(line for line in md.splitlines() if line.startswith("Machine: "))  # (what the times were read on)
+    assert f"Python {platform.python_version()};" in said and "pymapf 0.9.0" in said
     assert (tmp_path / "bench.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -295,3 +299,16 @@ def test_a_suite_or_instance_the_bench_has_not_exits_2_with_one_line_and_writes_
     assert main(["bench", *args, "-o", str(out)]) == 2
     assert capsys.readouterr().err.strip().splitlines() == [said]
     assert not out.exists()
+
+
+def test_the_machine_is_said_with_its_processor_from_cpuinfo_or_platform(tmp_path):
+    from comcore.bench.machine import processor
+
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nvendor_id\t: AuthenticAMD\nmodel name\t: AMD EPYC 7B13\n\nprocessor\t: 1\n")
+    assert processor(info) == "AMD EPYC 7B13"
+    info.write_text("processor\t: 0\nmodel name\t: \n")  # (named nothing: platform's answer instead)
+    import platform
+
+    fallback = platform.processor() or platform.machine() or "unknown processor"
+    assert processor(info) == fallback and processor(tmp_path / "none") == fallback

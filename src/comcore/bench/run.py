@@ -43,6 +43,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from comcore.bench.machine import machine
 from comcore.bench.timing import best_of
 from comcore.io.atomic import make_folder, write_text_atomic
 from comcore.model.scenario import AtGoal, Scenario
@@ -307,6 +308,7 @@ def run_bench(
     if compiled.ENABLED:  # load (the first time: compile) the compiled loops here, once: the children inherit them
         compiled.prefer()  # (and every solve of the bench runs compiled, small ones too)
         comcore.planning.solver.solve(_paper("paper-ten-vessels")())
+    echo(f"machine: {machine()}")
     echo(f"compiled loops (numba, extra 'fast'): {'on' if compiled.ENABLED else 'off'}")
     if peers:
         try:
@@ -545,6 +547,7 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False) -> str:
         "",
         "## Every instance",
         "",
+        f"Machine: {machine()}.",
         f"Compiled loops (numba, extra `fast`): {'on' if compiled.ENABLED else 'off (pure Python)'}.",
         "Times in milliseconds on this machine. The peers (pymapf) solve a **relaxed** problem: their",
         "vessels may wait anywhere, reverse, and have no heading, and their plans know nothing of COLREGs.",
