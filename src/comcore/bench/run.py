@@ -14,7 +14,8 @@ Suites:
   multi-agent path finding setting), comcore and pymapf's ``lacam``, ``pibt``, ``cbs``,
   ``wcbs`` side by side on identical instances in the same run;
 - **movingai** — the standard MovingAI maps and scenarios, first k agents, ``stay``;
-- **paper** — the paper's 7 × 7 scenes shipped with comcore.
+- **paper** — the paper's 7 × 7 scenes shipped with comcore, solved by comcore and by the paper's
+  literal method (:data:`LITERAL`).
 
 Every solve — comcore's and the peers' alike — is repeated and the best run kept
 (:func:`~comcore.bench.timing.best_of`): under half a second up to 20 times (a second in all), else up to 3 times
