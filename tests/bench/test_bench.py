@@ -129,8 +129,10 @@ def test_targets_are_worked_out_from_the_rows():
 
 def test_the_paper_target_is_judged_on_comcore_and_says_the_literal_method_beside_it():
     rows = [_row("paper", "comcore", 2, 0.0004), {**_row("paper", "comcore", 10, 0.002), "instance": "paper-ten"}]
-    literal = [_row("paper", bench_run.LITERAL, 2, 0.0001), {**_row("paper", bench_run.LITERAL, 10, 0.0006)}]
-    literal[1]["instance"] = "paper-ten"
+    literal = [
+        _row("paper", bench_run.LITERAL, 2, 0.0001),
+        {**_row("paper", bench_run.LITERAL, 10, 0.0006), "instance": "paper-ten"},
+    ]
     said = {t: (m, v) for t, m, v in bench_run.targets(rows + literal)}["the paper's 7×7 scenes under 1 ms in-process"]
     assert said == (
         "1 of 2 under 1 ms; slowest paper-ten 2.0 ms (the paper's literal method, comcore-paper: 2 of 2 under 1 ms; "

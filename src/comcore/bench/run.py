@@ -412,20 +412,17 @@ def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[
     ours = [r for r in rows if r["solver"] == "comcore"]
     out = []
 
-    def time_of(r: dict[str, Any] | None) -> float | None:
-        return None if r is None or not r.get("solved") else r.get("total_s")
-
     def at_100(solver: str) -> dict[str, Any] | None:
         """The row of ``solver`` on the 100-agent peers instance."""
         return next((r for r in rows if r["solver"] == solver and r["suite"] == "peers" and r["vessels"] == 100), None)
 
     mapf = at_100("comcore")
-    t_ours, t_lacam = time_of(mapf), time_of(at_100("lacam"))
+    t_ours, t_lacam = _time_of(mapf), _time_of(at_100("lacam"))
     if mapf is not None:
         if t_ours is not None and t_lacam is not None:
             measured = f"comcore {_ms(t_ours)} ms, lacam {_ms(t_lacam)} ms: {t_ours / t_lacam:.2f} × lacam"
             verdict = "met" if t_ours <= t_lacam / 8 else "not met"
-            bare = time_of(at_100(UNMENDED))
+            bare = _time_of(at_100(UNMENDED))
             if bare is not None:
                 measured += (
                     f" (without the mending rounds, {UNMENDED}: {_ms(bare)} ms, {bare / t_lacam:.2f} ×, "
@@ -447,7 +444,7 @@ def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[
         for suite, label in (("open", "random traffic"), ("scaling", "transit from the borders")):
             r = big[suite]
             if r is not None:
-                t = time_of(r)
+                t = _time_of(r)
                 said.append(f"{label} {_ms(t)} ms" if t is not None else f"{label}: {r.get('note') or 'not solved'}")
                 met[suite] = t is not None and t < 5
         if met.get("open") and "scaling" not in met:
@@ -473,11 +470,11 @@ def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[
         )
     paper = [r for r in ours if r["suite"] == "paper"]
     if paper:
-        slow = [r for r in paper if time_of(r) is None or time_of(r) >= 0.001]
+        slow = [r for r in paper if _time_of(r) is None or _time_of(r) >= 0.001]
         measured = f"{len(paper) - len(slow)} of {len(paper)} under 1 ms; slowest {_slowest(paper)}"
         literal = [r for r in rows if r["solver"] == LITERAL and r["suite"] == "paper"]
         if literal:
-            fast = [r for r in literal if time_of(r) is not None and time_of(r) < 0.001]
+            fast = [r for r in literal if _time_of(r) is not None and _time_of(r) < 0.001]
             measured += (
                 f" (the paper's literal method, {LITERAL}: {len(fast)} of {len(literal)} under 1 ms; "
                 f"slowest {_slowest(literal)})"
@@ -489,12 +486,17 @@ def targets(rows: list[dict[str, Any]], *, partial: bool = False) -> list[tuple[
     return out
 
 
+def _time_of(r: dict[str, Any] | None) -> float | None:
+    """A row's time, if it solved (``None``: no row, or not solved)."""
+    return None if r is None or not r.get("solved") else r.get("total_s")
+
+
 def _slowest(rows: list[dict[str, Any]]) -> str:
     """The slowest of ``rows`` (an unsolved one first), named with its time: for the targets."""
-    worst = max(rows, key=lambda r: r["total_s"] if r.get("solved") and r.get("total_s") is not None else float("inf"))
+    worst = max(rows, key=lambda r: float("inf") if _time_of(r) is None else _time_of(r))
     if not worst.get("solved"):
         return f"{worst['instance']} not solved"
-    return f"{worst['instance']} {_ms(worst['total_s'])} ms"
+    return f"{worst['instance']} {_ms(_time_of(worst))} ms"
 
 
 #: The memory target is judged on the instances whose plans have at least this many cells in all,
