@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from comcore.planning.borrowed import borrowed
 from comcore.planning.fleet_arrays import zone_shift
 from comcore.planning.search_kernel import (
     _CQ,
@@ -34,7 +35,9 @@ from comcore.planning.search_kernel import (
     NO_PROBLEM,
     SWAP,
     _at,
+    _borrowed_fleet,
     _cell_at,
+    _pair_walk,
     in_range,
     pair_problems,
 )
@@ -210,18 +213,21 @@ def _pairs_by_step(xs, ys, offsets, stay, first, last, found, m):  # type: ignor
 @njit(cache=True)
 def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: ignore[no-untyped-def]
     """Each pair's first problem (``pair_problems``' row: kind, t, episode start, code, bits, end;
-    kind ``NO_PROBLEM``, 0, for none) over its in-range steps from :func:`fleet_in_range`."""
+    kind ``NO_PROBLEM``, 0, for none) over its in-range steps from :func:`fleet_in_range`. The plans,
+    held by the caller, are sliced from borrowed views (``search_kernel._borrowed_fleet``)."""
+    xs, ys, cs, offsets, ts = borrowed(xs), borrowed(ys), borrowed(cs), borrowed(offsets), borrowed(ts)
     out = np.zeros((pa.shape[0], 6), np.int64)
+    one = np.empty((1, 6), np.int64)  # (a pair's first problem: written here, not a new array a pair)
     for k in range(pa.shape[0]):
         a, b = pa[k], pb[k]
         la, ha, lb, hb = offsets[a], offsets[a + 1], offsets[b], offsets[b + 1]
-        rows = pair_problems(
+        found = _pair_walk(
             xs[la:ha], ys[la:ha], cs[la:ha], ha - la - 1,
             xs[lb:hb], ys[lb:hb], cs[lb:hb], hb - lb - 1,
-            stay, ts[cuts[k] : cuts[k + 1]], True,
+            stay, ts[cuts[k] : cuts[k + 1]], True, one,
         )  # fmt: skip
-        if rows.shape[0]:
-            out[k] = rows[0]
+        if found:
+            out[k] = one[0]
     return out
 
 
@@ -287,7 +293,9 @@ def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last,
     the episode is judged from its entry.
 
     Returns ``(partners, rows)``: the ranks of the other vessels whose pair with her has a problem,
-    ascending, and ``rows[k]`` partner ``k``'s first problem."""
+    ascending, and ``rows[k]`` partner ``k``'s first problem. The fleet and her plan, held by the
+    caller, are read through borrowed views (``search_kernel._borrowed_fleet``)."""
+    fleet, oxs, oys, ocs = _borrowed_fleet(fleet), borrowed(oxs), borrowed(oys), borrowed(ocs)
     xs, ys, courses, ends = fleet[0], fleet[1], fleet[2], fleet[3]
     found_w, found_t = in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last)
     near, cuts, steps = _grouped(found_w, found_t, ends.shape[0])
@@ -296,6 +304,7 @@ def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last,
         skipped[skip[i]] = True
     partners = np.empty(near.shape[0], np.int64)
     rows = np.empty((near.shape[0], 6), np.int64)
+    one = np.empty((1, 6), np.int64)  # (a pair's first problem: written here, not a new array a pair)
     n = 0
     for k in range(near.shape[0]):
         w = near[k]
@@ -314,12 +323,12 @@ def vessel_problems(fleet, sizes, stay, me, oxs, oys, ocs, own_end, first, last,
                 longer[run:] = ts
                 ts = longer
         if w < me:  # (ranks in id order: the pair's first vessel first)
-            found = pair_problems(xs[w], ys[w], courses[w], ends[w], oxs, oys, ocs, own_end, stay, ts, True)
+            found = _pair_walk(xs[w], ys[w], courses[w], ends[w], oxs, oys, ocs, own_end, stay, ts, True, one)
         else:
-            found = pair_problems(oxs, oys, ocs, own_end, xs[w], ys[w], courses[w], ends[w], stay, ts, True)
-        if found.shape[0]:
+            found = _pair_walk(oxs, oys, ocs, own_end, xs[w], ys[w], courses[w], ends[w], stay, ts, True, one)
+        if found:
             partners[n] = w
-            rows[n] = found[0]
+            rows[n] = one[0]
             n += 1
     return partners[:n], rows[:n]
 

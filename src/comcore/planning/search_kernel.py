@@ -543,7 +543,10 @@ def _laid_out_search(  # type: ignore[no-untyped-def]
     fleet, sizes, water, stay, me, t_static, oxs, oys, ocourses, t0, course0, goal, last_visit, strict, rules,
     fx, fy, after, limit, tail_checks, penalty, weight2, scratch, reading,
 ):  # fmt: skip
-    """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty)."""
+    """:func:`search`'s body, with the cell-steps read (:func:`search_reading`) if ``reading`` (else empty).
+    The fleet and the plans, held by the caller, are read through borrowed views (:func:`_borrowed_fleet`)."""
+    fleet, water = _borrowed_fleet(fleet), borrowed(water)
+    oxs, oys, ocourses, fx, fy = borrowed(oxs), borrowed(oys), borrowed(ocourses), borrowed(fx), borrowed(fy)
     eps = _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0)
     found, cells, k, npen, more, expansions, closed, bit_closed, scratch = _search(
         fleet, sizes, water, stay, me, t_static, (oxs[t0], oys[t0], course0, t0), goal, eps, last_visit, strict,
@@ -571,6 +574,8 @@ def breaches_from(fleet, sizes, me, oxs, oys, ocourses, t0, course0, xs, ys):  #
     """The breaches :func:`search` with ``rules`` off counts along its plan ``xs, ys`` from step ``t0`` of
     the own plan ``oxs, oys`` (courses ``ocourses``) on course ``course0``: the same count, on the fleet
     as it is now."""
+    fleet, oxs, oys, ocourses = _borrowed_fleet(fleet), borrowed(oxs), borrowed(oys), borrowed(ocourses)
+    xs, ys = borrowed(xs), borrowed(ys)
     eps = _start_episodes(fleet, sizes, me, oxs, oys, ocourses, t0, course0)
     return breaches_along(fleet, sizes, me, xs, ys, t0, course0, eps)
 
@@ -665,13 +670,7 @@ def _search(  # type: ignore[no-untyped-def]
         rows *= 2
     resume_at = np.full((rows, 2), -1, np.int64)
     resume_next = np.full(fx.shape[0], -1, np.int64)
-    n_resume = 0
-    for k in range(fx.shape[0] - 2, max(after, t0), -1):
-        key = fy[k] * width + fx[k]
-        i = _slot(resume_at, key)
-        resume_next[k] = resume_at[i, 1]
-        resume_at[i, 0], resume_at[i, 1] = key, k
-        n_resume += 1
+    n_resume = _resume_tables(fx, fy, max(after, t0), width, resume_at, resume_next)
     memo = np.full((_FIRST_ROWS, 2), -1, np.int64)  # (cell, step) -> the vessels within range there (_near_memo)
     store = np.empty(max(1024, 12 * fleet_size), np.int32)
     bit_closed = np.empty(1024, np.int64)  # the cell-steps of the states closed in the bits alone
@@ -683,11 +682,13 @@ def _search(  # type: ignore[no-untyped-def]
     state[_SIZE] = 1
     state[_CHECKS] = tail_checks if n_resume > 0 and rules else 0
     state[_BLOCKED_TO] = after
-    while True:
+    while True:  # (its arrays lent to the loop: see _resume_tables)
         found, c, best, npen, more = _expand(
             fleet, sizes, water, stay, me, t_static, tx, ty, t_min, endless, low, rise, last_visit, strict, rules,
-            fx, fy, limit, penalty, weight2, nodes, chain, pool, near, buckets, hints, runs, closed, resume_at,
-            resume_next, memo, store, dense, pushed, bit_closed, state,
+            fx, fy, limit, penalty, weight2, borrowed(nodes), borrowed(chain), borrowed(pool), borrowed(near),
+            borrowed(buckets), borrowed(hints), borrowed(runs), borrowed(closed), borrowed(resume_at),
+            borrowed(resume_next), borrowed(memo), borrowed(store), borrowed(dense), borrowed(pushed),
+            borrowed(bit_closed), borrowed(state),
         )  # fmt: skip
         if found != _NEED_ROOM:
             break
@@ -739,6 +740,24 @@ def _search(  # type: ignore[no-untyped-def]
         read,
         (nodes, chain, dense, pushed, tags),
     )
+
+
+@njit(cache=True)
+def _resume_tables(fx, fy, after, width, resume_at, resume_next):  # type: ignore[no-untyped-def]
+    """Fill the old plan's steps after ``after`` by cell (``resume_at``: each cell's first step, then
+    ``resume_next``'s chain), to resume it: how many. On borrowed views of its arguments: numba
+    counts an array's references at every call of an inlined helper that receives it (``_slot``,
+    a step of the plan here), two atomic operations a call on an owned array (:mod:`.borrowed`); the
+    arrays :func:`_search` makes are lent to :func:`_expand` so too, at each of its runs."""
+    fx, fy, resume_at, resume_next = borrowed(fx), borrowed(fy), borrowed(resume_at), borrowed(resume_next)
+    n = 0
+    for k in range(fx.shape[0] - 2, after, -1):
+        key = fy[k] * width + fx[k]
+        i = _slot(resume_at, key)
+        resume_next[k] = resume_at[i, 1]
+        resume_at[i, 0], resume_at[i, 1] = key, k
+        n += 1
+    return n
 
 
 @njit(cache=True)
@@ -1084,14 +1103,45 @@ def breaches_along(fleet, sizes, me, pxs, pys, t0, course, eps):  # type: ignore
     return total
 
 
+@njit(cache=True, inline="always")
+def _borrowed_fleet(fleet):  # type: ignore[no-untyped-def]
+    """The fleet arrays as borrowed views (:mod:`.borrowed`), for a kernel whose caller holds them.
+
+    numba counts an array's references each time an inlined helper (``_at``, ``_near``) receives it:
+    two atomic operations an array and a call, on memory the other arrays' reads have pushed out of
+    the cache. In the watch's kernels (``in_range``, ``pair_problems``) those were most of the
+    ``NRT_incref``/``NRT_decref`` calls that perf counts at ~8 % of a solve of 100 vessels on 32 × 32
+    (docs/bench.md, session 29)."""
+    xs, ys, courses, ends, nxt, head, entry_xs, entry_ys = fleet
+    return (
+        borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head),
+        borrowed(entry_xs), borrowed(entry_ys),
+    )  # fmt: skip
+
+
 @njit(cache=True)
 def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: ignore[no-untyped-def]
     """The watch's scan: ``(others, steps)``, every other vessel within range of ``me`` on the plan
     ``oxs, oys`` (last step ``own_end``; after it moored under ``stay``, gone under ``leave``) at
-    steps ``first..last``, in step order, then rank order."""
+    steps ``first..last``, in step order, then rank order. The walk is :func:`_in_range_walk`'s,
+    into arrays made here (larger, and the walk again, if it finds more)."""
     near = np.empty(max(1, fleet[3].shape[0]), np.int32)
-    out_w = np.empty(256, np.int64)
-    out_t = np.empty(256, np.int64)
+    room = 256
+    while True:  # (bounded: the room doubles until it holds every vessel at every step)
+        out_w, out_t = np.empty(room, np.int64), np.empty(room, np.int64)
+        n = _in_range_walk(fleet, sizes, stay, me, oxs, oys, own_end, first, last, near, out_w, out_t)
+        if n >= 0:
+            return out_w[:n], out_t[:n]
+        room *= 2
+
+
+@njit(cache=True)
+def _in_range_walk(fleet, sizes, stay, me, oxs, oys, own_end, first, last, near, out_w, out_t):  # type: ignore[no-untyped-def]
+    """:func:`in_range`'s walk into ``out_w, out_t``: how many it found, or -1 if they have no room for
+    them. On borrowed views of its arguments, writing into arrays it does not reassign (see
+    :func:`_pair_walk`: numba's reference counts, a step's ``_at`` and ``_near`` calls)."""
+    fleet, oxs, oys, near = _borrowed_fleet(fleet), borrowed(oxs), borrowed(oys), borrowed(near)
+    out_w, out_t = borrowed(out_w), borrowed(out_t)
     n = 0
     for t in range(first, last + 1):
         x, y = _at(oxs, oys, own_end, stay, t)
@@ -1099,14 +1149,11 @@ def in_range(fleet, sizes, stay, me, oxs, oys, own_end, first, last):  # type: i
             continue  # she has left
         m = _near(fleet, sizes, me, x, y, t, near)
         if n + m > out_w.shape[0]:
-            size = max(2 * out_w.shape[0], n + m)
-            grown_w, grown_t = np.empty(size, np.int64), np.empty(size, np.int64)
-            grown_w[:n], grown_t[:n] = out_w[:n], out_t[:n]
-            out_w, out_t = grown_w, grown_t
+            return -1
         for j in range(m):
             out_w[n], out_t[n] = near[j], t
             n += 1
-    return out_w[:n], out_t[:n]
+    return n
 
 
 NO_PROBLEM, VERTEX, BREACH, SWAP = 0, 1, 2, 3
@@ -1117,8 +1164,28 @@ def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only)
     """watch.judge_pair on two plans over their in-range ``steps``: rows ``(kind, t, episode start,
     code, breach bits, episode end)``. With ``first_only`` the pair's first problem alone (none: no
     row), the walk stopping there; else the first breach of every episode that has one (``BREACH``
-    rows)."""
-    out = np.empty((1 if first_only else 8, 6), np.int64)
+    rows). The walk is :func:`_pair_walk`'s, into rows made here (more, and the walk again, if an
+    8th episode with a breach needs them)."""
+    rows = 1 if first_only else 8
+    while True:  # (bounded: the rows double until they hold one row a step)
+        out = np.empty((rows, 6), np.int64)
+        n = _pair_walk(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only, out)
+        if n >= 0:
+            return out[:n]
+        rows *= 2
+
+
+@njit(cache=True)
+def _pair_walk(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only, out):  # type: ignore[no-untyped-def]
+    """:func:`pair_problems`' walk, its rows written into ``out``: how many, or -1 if ``out`` has
+    no room for the next. On borrowed views of its arguments (:mod:`.borrowed`), and writing into
+    rows it does not reassign: numba counts the references of an array at every call of an inlined
+    helper that receives it (``_at``, three a step here) and of one reassigned in a loop at every
+    turn — atomic operations that were, with :func:`in_range`'s, most of the ~8 % of a solve of
+    100 vessels on 32 × 32 that perf counts in ``NRT_incref``/``NRT_decref`` (docs/bench.md,
+    session 29); the watch walks every pair in range."""
+    xa, ya, ca, xb, yb, cb = borrowed(xa), borrowed(ya), borrowed(ca), borrowed(xb), borrowed(yb), borrowed(cb)
+    steps, out = borrowed(steps), borrowed(out)
     n = 0
     prev_t = -2
     code, start = _NOT_JUDGED, -1
@@ -1129,7 +1196,7 @@ def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only)
         bx, by = _at(xb, yb, end_b, stay, t)
         if first_only and ax == bx and ay == by:
             out[0, 0], out[0, 1] = VERTEX, t
-            return out
+            return 1
         entry = t != prev_t + 1
         prev_t = t
         a_under_way = 0 < end_a and t <= end_a
@@ -1154,17 +1221,15 @@ def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only)
             if bits and not breached:
                 breached = True
                 if n == out.shape[0]:
-                    bigger = np.empty((2 * n, 6), np.int64)
-                    bigger[:n] = out[:n]
-                    out = bigger
+                    return -1  # (no room: the caller runs the walk again with more)
                 out[n, 0], out[n, 1], out[n, 2], out[n, 3], out[n, 4], out[n, 5] = BREACH, t, start, code, bits, t
                 n += 1
                 if first_only:
-                    return out
+                    return n
         if first_only:
             nax, nay = _at(xa, ya, end_a, stay, t + 1)
             nbx, nby = _at(xb, yb, end_b, stay, t + 1)
             if nax != _GONE and (nax != ax or nay != ay) and nax == bx and nay == by and nbx == ax and nby == ay:
                 out[0, 0], out[0, 1] = SWAP, t
-                return out
-    return out[:n]
+                return 1
+    return n
