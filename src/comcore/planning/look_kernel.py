@@ -214,7 +214,7 @@ def _pairs_by_step(xs, ys, offsets, stay, first, last, found, m):  # type: ignor
 def fleet_first_problems(xs, ys, cs, offsets, stay, pa, pb, cuts, ts):  # type: ignore[no-untyped-def]
     """Each pair's first problem (``pair_problems``' row: kind, t, episode start, code, bits, end;
     kind ``NO_PROBLEM``, 0, for none) over its in-range steps from :func:`fleet_in_range`. The plans,
-    held by the caller, are sliced from borrowed views (``search_kernel._borrowed_fleet``)."""
+    held by the caller, are sliced from borrowed views (:mod:`~comcore.planning.borrowed`)."""
     xs, ys, cs, offsets, ts = borrowed(xs), borrowed(ys), borrowed(cs), borrowed(offsets), borrowed(ts)
     out = np.zeros((pa.shape[0], 6), np.int64)
     one = np.empty((1, 6), np.int64)  # (a pair's first problem: written here, not a new array a pair)

@@ -770,11 +770,7 @@ def _expand(  # type: ignore[no-untyped-def]
     ``(found, node, k, penalty, more)``, ``found`` as ``search``'s or ``_NEED_ROOM`` when an array has
     no room for one more expansion (before it starts: ``search`` grows them and runs this again).
     It works on borrowed views of its arrays (:mod:`.borrowed`: its caller holds them)."""
-    xs, ys, courses, ends, nxt, head, entry_xs, entry_ys = fleet
-    fleet = (
-        borrowed(xs), borrowed(ys), borrowed(courses), borrowed(ends), borrowed(nxt), borrowed(head),
-        borrowed(entry_xs), borrowed(entry_ys),
-    )  # fmt: skip
+    fleet = _borrowed_fleet(fleet)
     water, fx, fy, near, pool = borrowed(water), borrowed(fx), borrowed(fy), borrowed(near), borrowed(pool)
     nodes, chain, closed, state = borrowed(nodes), borrowed(chain), borrowed(closed), borrowed(state)
     buckets, hints, runs = borrowed(buckets), borrowed(hints), borrowed(runs)
