@@ -31,6 +31,9 @@ Each run happens in a forked child (so a slow instance is stopped at the time li
 memory is measured in isolation; the scene is made before, so that the limit is the solver's
 alone): the wall time of ``solve``, its phase-1 and phase-2 times, and the peak of Python
 allocations (tracemalloc, in a second, traced run when the first took under :data:`TRACED_UNDER_S`).
+Before the first child the parent loads every compiled loop a bench solve calls
+(:func:`comcore.bench.warm.warm_up`), so that the children inherit them; a row whose timed solves
+still loaded one says so in its note.
 """
 
 from __future__ import annotations
@@ -198,11 +201,16 @@ def _ours(sc: Scenario, solver: str, queue: Any) -> None:
     from comcore.planning.validate import validate_plan
 
     how: dict[str, Any] = {UNMENDED: {"mending_rounds": 0}, LITERAL: {"method": "paper"}}.get(solver, {})
+    loaded = _loaded_loops()
     try:
         total, sol = best_of(lambda: solve(sc, **how))
     except NoPathError as exc:
         queue.put({"solved": False, "note": f"no path: {exc}"})
         return
+    loaded = _loaded_loops() - loaded
+    notes = [] if sol.solved else [sol.unresolved[0].reason]
+    if loaded:  # (the parent's warm-up missed a loop: its loading, or compiling, is in this timing)
+        notes.append(f"{loaded} compiled loop{'s' if loaded > 1 else ''} loaded while timed")
     row: dict[str, Any] = {
         "solved": sol.solved,
         "total_s": total,
@@ -214,7 +222,7 @@ def _ours(sc: Scenario, solver: str, queue: Any) -> None:
         "path_cells": sum(len(p) for p in sol.paths.values()),
         "conflict_free": sol.solved and not validate_plan(sc, sol.paths, reported_holds=sol.speed_changes()),
         "motion_valid": sol.solved,
-        "note": "" if sol.solved else sol.unresolved[0].reason,
+        "note": "; ".join(notes),
     }
     traced = total < TRACED_UNDER_S
     queue.put({**row, "more": traced})  # the timing is safe even if the traced run below is stopped
@@ -224,6 +232,17 @@ def _ours(sc: Scenario, solver: str, queue: Any) -> None:
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         queue.put(row)
+
+
+def _loaded_loops() -> int:
+    """How many compiled loops this process holds loaded (0 without them)."""
+    from comcore.planning import compiled
+
+    if not compiled.ENABLED:
+        return 0
+    from comcore.bench.warm import loaded_loops
+
+    return loaded_loops()
 
 
 def _peer(name: str, sc: Scenario, limit: float, queue: Any) -> None:
@@ -306,11 +325,14 @@ def run_bench(
     import comcore.planning.solver  # noqa: F401
     from comcore.planning import compiled
 
-    if compiled.ENABLED:  # load (the first time: compile) the compiled loops here, once: the children inherit them
-        compiled.prefer()  # (and every solve of the bench runs compiled, small ones too)
-        comcore.planning.solver.solve(_paper("paper-ten-vessels")())
     echo(f"machine: {machine()}")
     echo(f"compiled loops (numba, extra 'fast'): {'on' if compiled.ENABLED else 'off'}")
+    if compiled.ENABLED:  # load (the first time: compile) the compiled loops here, once: the children inherit them
+        from comcore.bench.warm import warm_up
+
+        echo("warming the compiled loops (the first run after installing compiles them: about a minute and a half)")
+        compiled.prefer()  # (and every solve of the bench runs compiled, small ones too)
+        warm_up()
     if peers:
         try:
             import pymapf  # noqa: F401

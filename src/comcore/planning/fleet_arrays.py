@@ -88,10 +88,12 @@ class FleetArrays:
         # replan more than its search: a pair on 32 × 32, ~100 µs).
         ids = sorted(index.tracks)
         arrays = [index.tracks[v].arrays() for v in ids]
-        if arrays:
-            flat = [np.concatenate([a[k] for a in arrays]) for k in range(3)]
-        else:
-            flat = [np.empty(0, np.int64), np.empty(0, np.int64), np.empty(0, np.int8)]
+        # (int64 throughout, whatever the plans hold — a course array is int8 where it is a view of
+        # other fleet arrays: one compiled ``_made``, not one per mix of types)
+        flat = [
+            np.concatenate([a[k] for a in arrays], dtype=np.int64) if arrays else np.empty(0, np.int64)
+            for k in range(3)
+        ]
         offsets = np.array([0, *accumulate(len(a[0]) for a in arrays)], np.int64)
         ranks = np.array([self.rank[v] for v in ids], np.int64)
         box = (self.x0, self.y0, self.x0 + self.width, self.y0 + self.height)
