@@ -280,6 +280,21 @@ def test_a_run_of_some_suites_or_instances_runs_those_and_says_its_targets_are_p
     assert len(whole) == 3 and "partial" not in (tmp_path / "all" / "bench.md").read_text()
 
 
+def test_a_run_none_of_whose_instances_reaches_a_target_says_so_instead_of_an_empty_table(tmp_path, monkeypatch):
+    movingai = next(i for i in bench_run.instances(True) if i.suite == "movingai")
+    monkeypatch.setattr(bench_run, "instances", lambda quick: iter([movingai]))
+    said = []
+    rows = bench_run.run_bench(tmp_path, peers=False, time_limit=20, echo=said.append)
+    assert [r["solver"] for r in rows] == ["comcore", "comcore-unmended"] and rows[0]["solved"]
+    assert bench_run.targets(rows) == []
+    md = (tmp_path / "bench.md").read_text()
+    assert bench_run.NO_TARGETS in md and "| target | measured |" not in md
+    assert (
+        said[-1]
+        == "targets: none of the targets can be worked out from this run's instances (`comcore bench` runs them all)."
+    )
+
+
 @pytest.mark.parametrize(
     "args, said",
     [

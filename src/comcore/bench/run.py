@@ -356,8 +356,11 @@ def run_bench(
             echo(_line(rows[-1]))
     partial = len(picked) < len(every)
     _write(out, rows, partial)
-    for target, measured, verdict in targets(rows, partial=partial):
+    found = targets(rows, partial=partial)
+    for target, measured, verdict in found:
         echo(f"target: {target}: {measured} ({verdict})")
+    if not found:
+        echo(f"targets: {NO_TARGETS[0].lower()}{NO_TARGETS[1:]}")
     return rows
 
 
@@ -560,14 +563,23 @@ def _memory_target(ours: list[dict[str, Any]]) -> tuple[str, str, str] | None:
     return ("memory linear in the total length of the paths", said, "met" if slope <= MEMORY_SLOPE else "not met")
 
 
+#: What a run says when none of issue 5's targets can be worked out from its instances (a partial
+#: run of the MovingAI suite, say) — rather than an empty table.
+NO_TARGETS = "None of the targets can be worked out from this run's instances (`comcore bench` runs them all)."
+
+
 def _markdown(rows: list[dict[str, Any]], partial: bool = False) -> str:
     from comcore.planning import compiled
 
     lines = ["# comcore bench", "", "## Targets (issue 5), from this run", ""]
     if partial:
         lines += ["A partial run (`--suite`, `--instance`): each target is worked out from the instances run.", ""]
-    lines += ["| target | measured | |", "|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} |" for a, b, c in targets(rows, partial=partial)]
+    found = targets(rows, partial=partial)
+    if found:
+        lines += ["| target | measured | |", "|---|---|---|"]
+        lines += [f"| {a} | {b} | {c} |" for a, b, c in found]
+    else:
+        lines += [NO_TARGETS]
     lines += [
         "",
         "## Every instance",
