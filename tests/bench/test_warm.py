@@ -23,7 +23,6 @@ from comcore.bench.warm import loaded_loops, warm_up
 compiled.prefer()
 warm_up()
 warm = loaded_loops()
-how = {"comcore": {}, run.UNMENDED: {"mending_rounds": 0}, run.LITERAL: {"method": "paper"}}
 missed, solved = [], 0
 for inst in run.instances(False):
     if inst.vessels > 100 or inst.side > 64:
@@ -31,7 +30,7 @@ for inst in run.instances(False):
     sc = inst.make()
     for solver in ("comcore", run.UNMENDED) if inst.peers else run._ours_on(inst):
         before = loaded_loops()
-        solve(sc, **how[solver])
+        solve(sc, **run.SOLVE_ARGS[solver])
         solved += 1
         if loaded_loops() != before:
             missed.append(f"{inst.name} by {solver}: {loaded_loops() - before}")

@@ -192,22 +192,25 @@ UNMENDED = "comcore-unmended"
 LITERAL = "comcore-paper"
 #: comcore's own solvers in a run (each timed in a child by :func:`_ours`).
 OURS = ("comcore", UNMENDED, LITERAL)
+#: What ``solve`` is given for each of :data:`OURS`.
+SOLVE_ARGS: dict[str, dict[str, Any]] = {"comcore": {}, UNMENDED: {"mending_rounds": 0}, LITERAL: {"method": "paper"}}
 
 
 def _ours(sc: Scenario, solver: str, queue: Any) -> None:
     """Time ``solver`` (one of :data:`OURS`) on ``sc`` and put its row on ``queue``."""
+    from comcore.bench.warm import loaded_loops
     from comcore.errors import NoPathError
     from comcore.planning.solver import solve
     from comcore.planning.validate import validate_plan
 
-    how: dict[str, Any] = {UNMENDED: {"mending_rounds": 0}, LITERAL: {"method": "paper"}}.get(solver, {})
-    loaded = _loaded_loops()
+    how = SOLVE_ARGS[solver]
+    loaded = loaded_loops()
     try:
         total, sol = best_of(lambda: solve(sc, **how))
     except NoPathError as exc:
         queue.put({"solved": False, "note": f"no path: {exc}"})
         return
-    loaded = _loaded_loops() - loaded
+    loaded = loaded_loops() - loaded
     notes = [] if sol.solved else [sol.unresolved[0].reason]
     if loaded:  # (the parent's warm-up missed a loop: its loading, or compiling, is in this timing)
         notes.append(f"{loaded} compiled loop{'s' if loaded > 1 else ''} loaded while timed")
@@ -232,17 +235,6 @@ def _ours(sc: Scenario, solver: str, queue: Any) -> None:
         row["peak_mb"] = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         queue.put(row)
-
-
-def _loaded_loops() -> int:
-    """How many compiled loops this process holds loaded (0 without them)."""
-    from comcore.planning import compiled
-
-    if not compiled.ENABLED:
-        return 0
-    from comcore.bench.warm import loaded_loops
-
-    return loaded_loops()
 
 
 def _peer(name: str, sc: Scenario, limit: float, queue: Any) -> None:

@@ -24,7 +24,12 @@ __all__ = ["loaded_loops", "warm_up"]
 
 def loaded_loops() -> int:
     """How many compiled loops (numba dispatchers' overloads, one per argument types) comcore's
-    imported modules hold loaded in this process."""
+    imported modules hold loaded in this process (0 when they are off: ``COMCORE_PURE_PYTHON``, or
+    numba not installed)."""
+    from comcore.planning import compiled
+
+    if not compiled.ENABLED:
+        return 0
     from numba.core.registry import CPUDispatcher
 
     count = 0
@@ -47,12 +52,11 @@ def warm_up() -> None:
     - 30 vessels on 10 × 10 under ``stay`` (a mooring that shuts a vessel in) and 100 on 20 × 20
       (the last resorts' reading search).
     """
-    from comcore.bench.run import LITERAL, UNMENDED, _paper, _random_stay
+    from comcore.bench.run import LITERAL, SOLVE_ARGS, UNMENDED, _paper, _random_stay
     from comcore.model.scenario import AtGoal
     from comcore.planning.solver import solve
     from comcore.traffic import random_scene, transit_scene
 
-    how = {"comcore": {}, UNMENDED: {"mending_rounds": 0}, LITERAL: {"method": "paper"}}
     scenes = [
         (_paper("paper-ten-vessels")(), ("comcore", LITERAL)),
         (transit_scene(1, width=7, height=7, vessels=2), ("comcore",)),
@@ -63,4 +67,4 @@ def warm_up() -> None:
     ]
     for sc, solvers in scenes:
         for solver in solvers:
-            solve(sc, **how[solver])
+            solve(sc, **SOLVE_ARGS[solver])
