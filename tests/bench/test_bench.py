@@ -34,7 +34,11 @@ def test_a_peer_plan_is_checked_by_our_validator():
     sc = movingai_scenario("random-32-32-10.map", "random-32-32-10-random-1.scen", 10)
     result = run_peer("lacam", sc, time_limit=30)
     assert result["solved"] and result["conflict_free"]
-    assert result["motion_valid"] in (True, False)  # peers may wait and reverse: a relaxation of our rules
+    # Peers may wait and reverse, a relaxation of our rules: on these ten agents lacam's plan turns back
+    # once, which our validator names (the plan is safe all the same).
+    assert (
+        result["motion_valid"] is False and result["note"].startswith("1 breach(es)") and "reversal" in result["note"]
+    )
     shortest = sum(abs(v.start[0] - v.goal[0]) + abs(v.start[1] - v.goal[1]) + 1 for v in sc.vessels)
     assert shortest <= result["path_cells"] < 3 * shortest and "steps_added" not in result
 
