@@ -28,7 +28,7 @@ for inst in run.instances(False):
     if inst.vessels > 100 or inst.side > 64:
         continue
     sc = inst.make()
-    for solver in ("comcore", run.UNMENDED) if inst.peers else run._ours_on(inst):
+    for solver in run._ours_on(inst):
         before = loaded_loops()
         solve(sc, **run.SOLVE_ARGS[solver])
         solved += 1

@@ -204,13 +204,13 @@ def _ours(sc: Scenario, solver: str, queue: Any) -> None:
     from comcore.planning.validate import validate_plan
 
     how = SOLVE_ARGS[solver]
-    loaded = loaded_loops()
+    before = loaded_loops()
     try:
         total, sol = best_of(lambda: solve(sc, **how))
     except NoPathError as exc:
         queue.put({"solved": False, "note": f"no path: {exc}"})
         return
-    loaded = loaded_loops() - loaded
+    loaded = loaded_loops() - before
     notes = [] if sol.solved else [sol.unresolved[0].reason]
     if loaded:  # (the parent's warm-up missed a loop: its loading, or compiling, is in this timing)
         notes.append(f"{loaded} compiled loop{'s' if loaded > 1 else ''} loaded while timed")
@@ -342,7 +342,7 @@ def run_bench(
             "side": inst.side,
             "land": inst.land,
         }
-        solvers = ("comcore", UNMENDED, *peer_names) if inst.peers else _ours_on(inst)
+        solvers = (*_ours_on(inst), *(peer_names if inst.peers else ()))
         for name, result in _in_turns(inst, solvers, time_limit).items():
             rows.append({**base, "solver": name, **result})
             echo(_line(rows[-1]))
@@ -366,7 +366,10 @@ ROUND_AGAIN_S = 5.0
 
 
 def _ours_on(inst: Instance) -> tuple[str, ...]:
-    """comcore's solvers run on an instance without peers: the paper's scenes are also solved by its literal method."""
+    """comcore's solvers run on an instance: the peers' instances are also solved without the rounds
+    of mending, the paper's scenes by the paper's literal method."""
+    if inst.peers:
+        return ("comcore", UNMENDED)
     return ("comcore", LITERAL) if inst.suite == "paper" else ("comcore",)
 
 

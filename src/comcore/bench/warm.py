@@ -52,15 +52,15 @@ def warm_up() -> None:
     - 30 vessels on 10 × 10 under ``stay`` (a mooring that shuts a vessel in) and 100 on 20 × 20
       (the last resorts' reading search).
     """
-    from comcore.bench.run import LITERAL, SOLVE_ARGS, UNMENDED, _paper, _random_stay
+    from comcore.bench.run import LITERAL, SOLVE_ARGS, UNMENDED, _paper, _random_stay, _transit
     from comcore.model.scenario import AtGoal
     from comcore.planning.solver import solve
-    from comcore.traffic import random_scene, transit_scene
+    from comcore.traffic import random_scene
 
     scenes = [
         (_paper("paper-ten-vessels")(), ("comcore", LITERAL)),
-        (transit_scene(1, width=7, height=7, vessels=2), ("comcore",)),
-        (transit_scene(1, width=32, height=32, vessels=10, land=0.1), ("comcore",)),
+        (_transit(1, 7, 2, 0.0)(), ("comcore",)),
+        (_transit(1, 32, 10, 0.1)(), ("comcore",)),
         (_random_stay(1, 32, 10)(), ("comcore", UNMENDED)),
         (random_scene(1, width=10, height=10, vessels=30, at_goal=AtGoal.STAY), ("comcore",)),
         (random_scene(2, width=20, height=20, vessels=100, at_goal=AtGoal.STAY), ("comcore",)),
