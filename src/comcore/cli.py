@@ -557,8 +557,9 @@ def _bench(args: argparse.Namespace) -> int:
         field, problem = str(exc).split(": ", 1)
         raise InputError(field, None, problem) from None
     if args.list:
+        width = max((len(inst.name) for inst in picked), default=0)
         for inst in picked:
-            print(_listed(inst))
+            print(_listed(inst, width))
         return EXIT_OK
     try:
         run_bench(
@@ -584,13 +585,13 @@ def _bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _listed(inst) -> str:  # type: ignore[no-untyped-def]
-    """One instance of ``comcore bench --list``: suite, name, fleet, grid, land, and whether the peers run it."""
+def _listed(inst, width: int) -> str:  # type: ignore[no-untyped-def]
+    """One instance of ``comcore bench --list``: suite, name (``width`` wide: the longest listed), fleet,
+    grid, land, and whether the peers run it."""
     where = f"map {inst.map}" if inst.map else f"{inst.side}x{inst.side}"
     land = f", {inst.land:.0%} land" if inst.land else ""
-    return (
-        f"{inst.suite:<9} {inst.name:<32} {inst.vessels:>5} vessels  {where}{land}{'  + peers' if inst.peers else ''}"
-    )
+    peers = "  + peers" if inst.peers else ""
+    return f"{inst.suite:<9} {inst.name:<{width}} {inst.vessels:>5} vessels  {where}{land}{peers}"
 
 
 _COMMANDS = {

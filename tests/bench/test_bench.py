@@ -33,6 +33,24 @@ def test_movingai_first_k_agents_stay_and_solve():
     assert solve(sc).solved
 
 
+def test_the_movingai_suite_runs_every_shipped_map_and_says_which_scenarios_comcore_made():
+    full = [i for i in bench_run.instances(False) if i.suite == "movingai"]
+    maps = {i.map for i in full}
+    shipped = {p.stem for p in data_path("README.md").parent.glob("*.map")}
+    assert maps == shipped and len(maps) == 7
+    for inst in full:
+        made = inst.map not in ("random-32-32-10", "random-32-32-20")  # (the benchmark gave only these two's)
+        assert inst.name == f"{inst.map}{'-comcore-1' if made else ''}-k{inst.vessels}"
+        assert inst.peers and inst.family == inst.name.rsplit("-k", 1)[0]
+    assert {i.vessels for i in full} == {10, 20, 40, 80} and len(full) == 28
+    rooms = next(i for i in full if i.name == "room-32-32-4-comcore-1-k40")
+    sc = rooms.make()
+    assert len(sc.vessels) == 40 and sc.grid == read_map(data_path("room-32-32-4.map"))
+    assert rooms.land == pytest.approx(len(sc.grid.obstacles) / 1024) and rooms.side == 32
+    quick = [i.name for i in bench_run.instances(True) if i.suite == "movingai"]
+    assert quick == ["random-32-32-10-k10", "random-32-32-10-k20"]
+
+
 def test_a_peer_plan_is_checked_by_our_validator():
     sc = movingai_scenario("random-32-32-10.map", "random-32-32-10-random-1.scen", 10)
     result = run_peer("lacam", sc, time_limit=30)
@@ -94,6 +112,16 @@ def _row(suite, solver, vessels, total, **more):
         "total_s": total,
         **more,
     }
+
+
+def test_the_table_says_when_a_movingai_scenario_is_one_comcore_made():
+    from comcore.bench.report import _markdown
+
+    said = "takes its agents from a scenario comcore made for that map"
+    benchmarks = [{**_row("movingai", "comcore", 10, 0.001), "instance": "random-32-32-10-k10"}]
+    made = [{**_row("movingai", "comcore", 10, 0.001), "instance": "room-32-32-4-comcore-1-k10"}]
+    assert said not in _markdown(benchmarks, partial=True)
+    assert said in _markdown(benchmarks + made, partial=True)
 
 
 def test_targets_are_worked_out_from_the_rows():

@@ -239,6 +239,13 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
         "breaches (`solve --mending-rounds 0`): quicker in dense traffic, with more Rule 2(b) departures.",
         f"On the paper's scenes, *{LITERAL}* is the paper's literal method (`solve --method paper`): it",
         "judges no close quarters, so looks for no Rule 2(b) departures, and stops where SPEC §3's gaps stop it.",
+    ]
+    if any(r["suite"] == "movingai" and "-comcore-" in r["instance"] for r in rows):
+        lines += [
+            "A MovingAI instance named `…-comcore-1-k…` takes its agents from a scenario comcore made for that map",
+            "the benchmark's way (`comcore.bench.random_scen`), not from the benchmark's own files.",
+        ]
+    lines += [
         "",
         "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
         " Rule 2(b) departures | path cells | makespan | peak MB | conflict-free | motion-valid | note |",

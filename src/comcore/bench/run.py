@@ -130,6 +130,21 @@ def _movingai(map_name: str, scen: str, k: int) -> Callable[[], Scenario]:
     return make
 
 
+#: The MovingAI suite's maps and scenario files (``data/mapf``): the benchmark's own ``random-1`` of
+#: the two maps it came with, then a scenario made the benchmark's way (``-comcore-1``:
+#: :mod:`comcore.bench.random_scen`) for each other map of the benchmark the project has — open,
+#: rooms and doors, a larger random map, a warehouse's aisles, a game's caves. A quick run takes the first.
+MOVINGAI = (
+    ("random-32-32-10.map", "random-32-32-10-random-1.scen"),
+    ("random-32-32-20.map", "random-32-32-20-random-1.scen"),
+    ("empty-32-32.map", "empty-32-32-comcore-1.scen"),
+    ("room-32-32-4.map", "room-32-32-4-comcore-1.scen"),
+    ("random-64-64-10.map", "random-64-64-10-comcore-1.scen"),
+    ("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-comcore-1.scen"),
+    ("den312d.map", "den312d-comcore-1.scen"),
+)
+
+
 def instances(quick: bool) -> Iterator[Instance]:
     from comcore.traffic import border_entries
 
@@ -152,25 +167,23 @@ def instances(quick: bool) -> Iterator[Instance]:
         yield Instance("paper", name, _paper(name), len(_paper(name)().vessels), 7, 0.0)
     for n in (10, 25, 100) if quick else (10, 25, 50, 100):
         yield Instance("peers", f"random-32-n{n}-stay", _random_stay(1, 32, n), n, 32, 0.0, peers=True)
-    maps = (("random-32-32-10.map", "random-32-32-10-random-1.scen"),)
-    if not quick:
-        maps += (("random-32-32-20.map", "random-32-32-20-random-1.scen"),)
     from comcore.bench.movingai import blocked_share, data_path, read_map
 
-    for map_name, scen in maps:
+    for map_name, scen in MOVINGAI[:1] if quick else MOVINGAI:
         stem, grid = Path(map_name).stem, read_map(data_path(map_name))
         side, land = max(grid.width, grid.height), blocked_share(grid)
+        named = stem if scen.endswith("-random-1.scen") else Path(scen).stem  # (a made one says so)
         for k in (10, 20) if quick else (10, 20, 40, 80):
             yield Instance(
                 "movingai",
-                f"{stem}-k{k}",
+                f"{named}-k{k}",
                 _movingai(map_name, scen, k),
                 k,
                 side,
                 land,
                 peers=True,
                 map=stem,
-                family=stem,
+                family=named,
             )
 
 

@@ -50,14 +50,21 @@ def warm_up() -> None:
     - ten random starts and goals on 32 × 32 under ``stay``, with and without the rounds of mending
       (the moored vessels' entries);
     - 30 vessels on 10 × 10 under ``stay`` (a mooring that shuts a vessel in) and 100 on 20 × 20
-      (the last resorts' reading search).
+      (the last resorts' reading search);
+    - on the MovingAI map ``room-32-32-4``, the first 40 of 120 agents drawn with seed 19
+      (:func:`~comcore.bench.random_scen.random_agents`): a last resort's answer kept and used again,
+      its breaches counted along it — met first by the bench on 80 agents of that map, whose solve
+      takes a second; this one takes 0.1 s.
     """
+    from comcore.bench.movingai import data_path, first_agents, read_map
+    from comcore.bench.random_scen import random_agents
     from comcore.bench.run import _paper, _random_stay, _transit
     from comcore.bench.solvers import LITERAL, SOLVE_ARGS, UNMENDED
-    from comcore.model.scenario import AtGoal
+    from comcore.model.scenario import AtGoal, Scenario
     from comcore.planning.solver import solve
     from comcore.traffic import random_scene
 
+    rooms = read_map(data_path("room-32-32-4.map"))
     scenes = [
         (_paper("paper-ten-vessels")(), ("comcore", LITERAL)),
         (_transit(1, 7, 2, 0.0)(), ("comcore",)),
@@ -65,6 +72,10 @@ def warm_up() -> None:
         (_random_stay(1, 32, 10)(), ("comcore", UNMENDED)),
         (random_scene(1, width=10, height=10, vessels=30, at_goal=AtGoal.STAY), ("comcore",)),
         (random_scene(2, width=20, height=20, vessels=100, at_goal=AtGoal.STAY), ("comcore",)),
+        (
+            Scenario("rooms", rooms, first_agents(random_agents(rooms, 19, count=120), 40, "rooms"), AtGoal.STAY),
+            ("comcore",),
+        ),
     ]
     for sc, solvers in scenes:
         for solver in solvers:
