@@ -6,7 +6,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from comcore.bench.given import by_map, given_instances, parse_agents
+from comcore.bench.given import by_map, given_instances, parse_agents, side_by_side
 from comcore.bench.movingai import data_path, file_scenario
 from comcore.cli import main
 from comcore.errors import InputError
@@ -339,10 +339,10 @@ def test_a_run_interrupted_while_it_warms_up_says_no_instance_was_run(tmp_path):
 def test_the_movingai_panel_draws_each_map_up_to_four_and_the_median_over_all_past_that():
     from comcore.bench.plot import movingai_series
 
-    def rows(maps):
+    def rows(maps, unsolved=()):
         return [
             {"suite": "movingai", "instance": f"{m}-s{f}-k{k}", "map": m, "vessels": k, "solver": "comcore",
-             "total_s": 0.001 * (1 + f) * k}
+             "solved": (m, f, k) not in unsolved, "total_s": None if (m, f, k) in unsolved else 0.001 * (1 + f) * k}
             for m in maps for f in range(3) for k in (10, 20)
         ]  # fmt: skip
 
@@ -351,6 +351,13 @@ def test_the_movingai_panel_draws_each_map_up_to_four_and_the_median_over_all_pa
     assert two["a", "comcore"] == [(10, 0.02), (20, 0.04)]  # (the median of the three files' times)
     six = movingai_series(rows([f"m{n}" for n in range(6)]))
     assert list(six) == [("all 6 maps", "comcore")] and six["all 6 maps", "comcore"] == [(10, 0.02), (20, 0.04)]
+    # A file not solved counts as slower than any: one of three moves the median up (to the slower
+    # of the two solved), two of three leave no point at that k (not the median of the one solved).
+    one = movingai_series(rows(["a"], unsolved={("a", 0, 20)}))
+    assert one["a", "comcore"] == [(10, 0.02), (20, 0.06)]
+    most = movingai_series(rows(["a"], unsolved={("a", 0, 20), ("a", 1, 20)}))
+    assert most["a", "comcore"] == [(10, 0.02)]
+    assert movingai_series(rows(["a"], unsolved={("a", f, k) for f in range(3) for k in (10, 20)})) == {}
 
 
 @st.composite
@@ -384,3 +391,30 @@ def test_a_movingai_map_and_scenario_read_back_north_up_whatever_their_size(tmp_
         ((sx, height - 1 - sy), (gx, height - 1 - gy)) for (sx, sy), (gx, gy) in agents
     ]
     assert all(v.start not in sc.grid.obstacles and v.goal not in sc.grid.obstacles for v in sc.vessels)
+
+
+def test_the_side_by_side_table_gives_a_row_a_file_and_size_and_bolds_the_quickest():
+    def row(family, k, solver, total=None, note="", departures=None):
+        return {"suite": "movingai", "instance": f"{family}-k{k}", "family": family, "map": family.split("-comcore")[0],
+                "vessels": k, "solver": solver, "solved": total is not None, "total_s": total, "note": note,
+                "departures": departures}  # fmt: skip
+
+    rows = [
+        row("room-32-32-4-comcore-1", 10, "comcore", 0.00111, departures=0),
+        row("room-32-32-4-comcore-1", 10, "lacam", 0.0143),
+        row("room-32-32-4-comcore-1", 10, "cbs", None, "stopped at the 60 s limit"),
+        row("room-32-32-4-comcore-1", 80, "comcore", 0.98, departures=14),
+        row("room-32-32-4-comcore-1", 80, "lacam", 0.1294),
+        row("room-32-32-4-comcore-1", 80, "cbs", None, "not run: failed at k=10 on this map and scenario"),
+        row("random-32-32-10", 10, "comcore", 0.00051, departures=0),
+        row("random-32-32-10", 10, "lacam", 0.00049),  # (both read 0.5: both bold)
+        row("random-32-32-10", 10, "cbs", 0.0097),
+    ]
+    lines = side_by_side(rows)
+    assert lines[0] == "| map | agents | comcore | lacam | cbs | comcore's departures |"
+    assert lines[2:] == [
+        "| room-32-32-4-comcore-1 | 10 | **1.1** | 14.3 | failed | 0 |",
+        "| room-32-32-4-comcore-1 | 80 | 980.0 | **129.4** | not run | 14 |",
+        "| random-32-32-10 | 10 | **0.5** | **0.5** | 9.7 | 0 |",
+    ]
+    assert side_by_side([{**rows[0], "suite": "peers"}]) == []

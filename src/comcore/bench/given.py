@@ -1,11 +1,12 @@
 """The MovingAI files a user gives ``comcore bench`` (``--movingai MAP SCEN``), run as the standard does.
 
-The bench ships two MovingAI maps with one scenario file each. A researcher comparing planners runs
-the whole benchmark — every scenario file of a map (25 ``random`` and 25 ``even`` ones each), with
-more and more agents — and reports, per map and fleet size, how many instances each solver solved
-within its time limit and how long it took. So ``comcore bench --movingai MAP SCEN [SCEN ...]
-[--movingai MAP SCEN ...] [--agents 10,20,40,80]`` (a map, then one or more of its scenario files,
-for each map) runs those files instead of the bench's own instances:
+The bench ships seven MovingAI maps with one scenario file each (two of them the benchmark's own).
+A researcher comparing planners runs the whole benchmark — every scenario file of a map (25
+``random`` and 25 ``even`` ones each), with more and more agents — and reports, per map and fleet
+size, how many instances each solver solved within its time limit and how long it took. So
+``comcore bench --movingai MAP SCEN [SCEN ...] [--movingai MAP SCEN ...] [--agents 10,20,40,80]`` (a
+map, then one or more of its scenario files, for each map) runs those files instead of the bench's
+own instances:
 
 - each map and scenario file makes one *family*: its first ``k`` agents for each ``k`` of ``--agents``
   (``at_goal: stay``), comcore and the peers side by side as on the bench's own MovingAI
@@ -124,6 +125,41 @@ def by_map(rows: list[dict[str, Any]]) -> list[str]:
             f"| {name} | {k} | {solver} | {len(times)} of {len(runs)} | {share(len(times), len(runs))} | {said} "
             f"| {slowest} |"
         )
+    return lines
+
+
+def side_by_side(rows: list[dict[str, Any]]) -> list[str]:
+    """The markdown table of the MovingAI rows with one scenario file a map (the bench's own suite): a
+    row a scenario file (its family: the map, or ``<map>-comcore-1`` for a scenario comcore made) and
+    fleet size, a column a solver (the run's order), each cell the time in ms, the quickest in bold,
+    or ``failed`` / ``not run`` (after a failure at a smaller k, or beyond CBS's fleets); then
+    comcore's Rule 2(b) departures (empty: no MovingAI rows)."""
+    cells: dict[tuple[str, int], dict[str, dict[str, Any]]] = {}
+    for r in rows:
+        if r["suite"] == "movingai":
+            cells.setdefault((r.get("family") or r["instance"].rsplit("-k", 1)[0], r["vessels"]), {})[r["solver"]] = r
+    if not cells:
+        return []
+    solvers = list(dict.fromkeys(r["solver"] for r in rows if r["suite"] == "movingai"))
+    lines = [
+        "| map | agents | " + " | ".join(solvers) + " | comcore's departures |",
+        "|---|---|" + "---|" * len(solvers) + "---|",
+    ]
+    maps = list(dict.fromkeys(name for name, _ in cells))  # (the run's order of maps)
+    for name, k in sorted(cells, key=lambda c: (maps.index(c[0]), c[1])):
+        by = cells[name, k]
+        times = {s: f"{r['total_s'] * 1000:.1f}" for s, r in by.items() if r.get("solved") and r.get("total_s")}
+        quickest = min(times.values(), key=float, default=None)  # (as written: two that read alike are both bold)
+        said = []
+        for s in solvers:
+            if s in times:
+                said.append(f"**{times[s]}**" if times[s] == quickest else times[s])
+            elif s not in by:
+                said.append("")
+            else:
+                said.append("not run" if str(by[s].get("note", "")).startswith("not run") else "failed")
+        departures = by.get("comcore", {}).get("departures")
+        lines.append(f"| {name} | {k} | " + " | ".join(said) + f" | {'' if departures is None else departures} |")
     return lines
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from statistics import median
 from typing import Any
@@ -18,7 +19,7 @@ def plot(path: Path, rows: list[dict[str, Any]]) -> None:
     """Three log-log panels: comcore's scaling on transit traffic (a colour per grid, dotted with
     land); random instances of multi-agent path finding, comcore against each peer (and the paper's
     scenes); the MovingAI instances, comcore against each peer (a line style per map: at each k the
-    median time over the map's scenario files that solver solved)."""
+    median time over the map's scenario files, those not solved counted as slowest: :func:`movingai_series`)."""
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -71,7 +72,7 @@ def plot(path: Path, rows: list[dict[str, Any]]) -> None:
         if paper:
             middle.plot(*zip(*paper, strict=True), "*", color=colour, markersize=8, label=label)
     middle.set_title("random 32×32, stay (the peers solve a relaxed problem)", fontsize=10)
-    series = movingai_series(done)
+    series = movingai_series(rows)
     maps = sorted({name for name, _ in series})
     labelled: set[str] = set()
     for m, name in enumerate(maps):
@@ -113,16 +114,24 @@ def plot(path: Path, rows: list[dict[str, Any]]) -> None:
     write_png(path, fig, 120)
 
 
-def movingai_series(done: list[dict[str, Any]]) -> dict[tuple[str, str], list[tuple[int, float]]]:
+def movingai_series(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[tuple[int, float]]]:
     """The MovingAI panel's lines, ``(map, solver) -> [(k, seconds)]``: at each k the median time over
-    the map's scenario files the solver solved. Past as many maps as there are line styles (the whole
-    benchmark has some thirty) the lines would be a tangle: then one line a solver, the median over
-    every map, named ``all N maps`` (``bench.md``'s table keeps each map)."""
-    movingai = [r for r in done if r["suite"] == "movingai"]
+    the map's scenario files, a file the solver did not solve (failed, stopped, or not run after a
+    failure) counted as slower than any time — so a k where it solved half the files or fewer has no
+    point, rather than the median of the few it solved. Past as many maps as there are line styles
+    (the whole benchmark has some thirty) the lines would be a tangle: then one line a solver, the
+    median over every map's files, named ``all N maps`` (``bench.md``'s table keeps each map)."""
+    movingai = [r for r in rows if r["suite"] == "movingai"]
     names = {map_of(r) for r in movingai}
     pooled = len(names) > len(_MAP_LINES)
     times: dict[tuple[str, str], dict[int, list[float]]] = {}
     for r in movingai:
         key = (f"all {len(names)} maps" if pooled else map_of(r), r["solver"])
-        times.setdefault(key, {}).setdefault(r["vessels"], []).append(r["total_s"])
-    return {key: sorted((k, median(ts)) for k, ts in by_k.items()) for key, by_k in times.items()}
+        solved = r.get("solved") and r.get("total_s")
+        times.setdefault(key, {}).setdefault(r["vessels"], []).append(r["total_s"] if solved else math.inf)
+    out = {}
+    for key, by_k in times.items():
+        pts = sorted((k, median(ts)) for k, ts in by_k.items())
+        if pts := [(k, t) for k, t in pts if t < math.inf]:
+            out[key] = pts
+    return out

@@ -8,7 +8,7 @@ import io
 from pathlib import Path
 from typing import Any
 
-from comcore.bench.given import by_map, map_of
+from comcore.bench.given import by_map, map_of, side_by_side
 from comcore.bench.machine import machine
 from comcore.bench.plot import plot
 from comcore.bench.solvers import LITERAL, TRACED_UNDER_S, UNMENDED
@@ -270,6 +270,10 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
         lines += ["", "## MovingAI, by map and fleet size", ""]
         lines += ["Each map's scenario files, first k agents; a solver that failed one at a smaller k was not run."]
         lines += ["", *by_map(rows)]
+    elif families:  # (one file a map: the bench's own suite, or one file each given)
+        lines += ["", "## MovingAI, side by side", ""]
+        lines += ["Milliseconds, the quickest in bold; first k agents, `stay`; a solver that failed at a smaller k"]
+        lines += ["was not run. The peers solve a relaxed problem (see above).", "", *side_by_side(rows)]
     return "\n".join(lines) + "\n"
 
 
