@@ -128,6 +128,7 @@ def _parser() -> argparse.ArgumentParser:
         epilog="examples:\n"
         "  comcore bench --quick -o results              a run of about a minute\n"
         "  comcore bench --instance random-32-n100-stay  the headline comparison with lacam\n"
+        "  comcore bench --instance 'room-*'             one MovingAI map's fleets (--list names them all)\n"
         "  comcore bench --movingai den312d.map scen/den312d-random-*.scen --agents 10,20,40,80 -o den312d\n"
         "  comcore bench --movingai den312d.map scen/den312d-random-*.scen -o den312d --resume\n"
         "                                                finish a run that was stopped\n"
@@ -149,7 +150,8 @@ def _parser() -> argparse.ArgumentParser:
         action="append",
         default=[],
         metavar="NAME",
-        help="only this instance, e.g. random-32-n100-stay (repeatable; default: all; --list names them)",
+        help="only this instance, e.g. random-32-n100-stay, or those a shell pattern names, e.g. 'room-*'"
+        " (repeatable; default: all; --list names them)",
     )
     b.add_argument(
         "--movingai",

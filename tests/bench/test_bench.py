@@ -300,6 +300,19 @@ def test_a_run_of_some_suites_or_instances_runs_those_and_says_its_targets_are_p
         bench_run.chosen(True, ("papers",))
     with pytest.raises(ValueError, match="no instance 'random-32-n100-stay' in the paper suite of a quick run"):
         bench_run.chosen(True, ("paper",), ("random-32-n100-stay",))
+    # A shell pattern names every instance it matches, whole: a map's four fleets, or two maps' largest.
+    rooms = [i.name for i in bench_run.chosen(False, (), ("room-*",))]
+    assert rooms == [f"room-32-32-4-comcore-1-k{k}" for k in (10, 20, 40, 80)]
+    largest = [i.name for i in bench_run.chosen(False, ("movingai",), ("random-32-32-*-k80", "den312d-*-k80"))]
+    assert largest == ["random-32-32-10-k80", "random-32-32-20-k80", "den312d-comcore-1-k80"]
+    assert [i.name for i in bench_run.chosen(True, (), ("paper-*-one-step",))] == [
+        "paper-head-on-one-step",
+        "paper-crossing-one-step",
+    ]
+    with pytest.raises(ValueError, match=r"no instance 'room-\*' in a quick run \(--list names them\)"):
+        bench_run.chosen(True, (), ("room-*",))
+    with pytest.raises(ValueError, match="no instance 'Room-\\*'"):  # (case-sensitive, as the names are)
+        bench_run.chosen(False, (), ("Room-*",))
 
     def tiny(quick):
         yield bench_run.Instance("scaling", "transit-7-n4", bench_run._transit(1, 7, 4, 0.0), 4, 7, 0.0)
@@ -344,8 +357,7 @@ def test_a_run_none_of_whose_instances_reaches_a_target_says_so_instead_of_an_em
         ),
         (
             ["--quick", "--instance", "transit-256-n1000-l0"],
-            "comcore: error: --instance: no instance 'transit-256-n1000-l0' in a quick run"
-            " (comcore bench lists them as it runs)",
+            "comcore: error: --instance: no instance 'transit-256-n1000-l0' in a quick run (--list names them)",
         ),
         # (a user's MovingAI files: comcore.bench.given)
         (["--agents", "3"], "comcore: error: --agents: sizes the fleets of --movingai files: give those too"),

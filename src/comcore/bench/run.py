@@ -44,6 +44,7 @@ import time
 import tracemalloc
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from fnmatch import fnmatchcase
 from pathlib import Path
 from typing import Any
 
@@ -300,13 +301,18 @@ def _picked(every: list[Instance], quick: bool, suites: tuple[str, ...], names: 
         if suite not in SUITES:
             raise ValueError(f"--suite: no suite {suite!r} (the suites: {', '.join(SUITES)})")
     picked = [i for i in every if not suites or i.suite in suites]
-    known = {i.name for i in picked}
     for name in names:
-        if name not in known:
+        if not any(_named(i, name) for i in picked):
             run = "a quick run" if quick else "a run"
             where = f"the {' or '.join(suites)} suite{'s' if len(suites) > 1 else ''} of {run}" if suites else run
-            raise ValueError(f"--instance: no instance {name!r} in {where} (comcore bench lists them as it runs)")
-    return [i for i in picked if not names or i.name in names]
+            raise ValueError(f"--instance: no instance {name!r} in {where} (--list names them)")
+    return [i for i in picked if not names or any(_named(i, name) for name in names)]
+
+
+def _named(inst: Instance, name: str) -> bool:
+    """Whether ``--instance name`` names ``inst``: its name, or a shell pattern of names (``*``, ``?``,
+    ``[...]``: ``'room-*'`` for every fleet on that map), matched whole and case-sensitively."""
+    return inst.name == name or fnmatchcase(inst.name, name)
 
 
 def run_bench(
