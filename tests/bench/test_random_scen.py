@@ -61,7 +61,7 @@ def _grids(draw):
 
 @settings(max_examples=60, deadline=None)
 @given(_grids(), st.integers(0, 10**6))
-def test_made_agents_keep_the_benchmarks_rules_and_read_back_north_up(grid, seed):
+def test_made_agents_keep_the_benchmarks_rules_and_read_back_north_up(tmp_path_factory, grid, seed):
     region = largest_region(grid)
     if len(region) < 2:
         with pytest.raises(ValueError, match="room for 1 to"):
@@ -74,23 +74,16 @@ def test_made_agents_keep_the_benchmarks_rules_and_read_back_north_up(grid, seed
     assert len(set(starts)) == len(starts) and len(set(goals)) == len(goals)
     assert all(s != g for s, g in pairs) and set(starts + goals) <= set(region)
     assert all(optimal_length(grid, s, g) is not None for s, g in pairs)
-    # As a file: read back by the bench's own reader, rows from the top turned north-up again.
-    rows = ["type octile", f"height {grid.height}", f"width {grid.width}", "map"]
-    rows += [
-        "".join("@" if (x, y) in grid.obstacles else "." for x in range(grid.width))
-        for y in reversed(range(grid.height))
-    ]
+    # As files, read back by the bench's own readers: rows from the top, turned north-up again.
+    rows = ["".join("@" if (x, y) in grid.obstacles else "." for x in range(grid.width)) for y in range(grid.height)]
+    header = ["type octile", f"height {grid.height}", f"width {grid.width}", "map"]
     text = scen_text(grid, "m.map", pairs)
     assert text.startswith("version 1\n") and text.count("\n") == len(pairs) + 1
-    assert all(line.split("\t")[1] == "m.map" for line in text.splitlines()[1:])
-    return_grid = grid  # (read_scen needs the grid the file is for)
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as tmp:
-        (Path(tmp) / "m.map").write_text("\n".join(rows) + "\n")
-        (Path(tmp) / "m.scen").write_text(text)
-        assert read_map(Path(tmp) / "m.map") == return_grid
-        assert read_scen(Path(tmp) / "m.scen", return_grid, "m.map") == pairs
+    folder = tmp_path_factory.mktemp("made")
+    (folder / "m.map").write_text("\n".join(header + rows[::-1]) + "\n")
+    (folder / "m.scen").write_text(text)
+    assert read_map(folder / "m.map") == grid
+    assert read_scen(folder / "m.scen", grid, "m.map") == pairs
 
 
 def test_a_count_the_region_has_no_room_for_is_refused():
