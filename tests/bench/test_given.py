@@ -411,7 +411,7 @@ def test_the_side_by_side_table_gives_a_row_a_file_and_size_and_bolds_the_quicke
         row("random-32-32-10", 10, "cbs", 0.0097),
     ]
     lines = side_by_side(rows)
-    assert lines[0] == "| map | agents | comcore | lacam | cbs | comcore's departures |"
+    assert lines[0] == "| map and scenario | agents | comcore | lacam | cbs | comcore's departures |"
     assert lines[2:] == [
         "| room-32-32-4-comcore-1 | 10 | **1.1** | 14.3 | failed | 0 |",
         "| room-32-32-4-comcore-1 | 80 | 980.0 | **129.4** | not run | 14 |",

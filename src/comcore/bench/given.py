@@ -142,7 +142,7 @@ def side_by_side(rows: list[dict[str, Any]]) -> list[str]:
         return []
     solvers = list(dict.fromkeys(r["solver"] for r in rows if r["suite"] == "movingai"))
     lines = [
-        "| map | agents | " + " | ".join(solvers) + " | comcore's departures |",
+        "| map and scenario | agents | " + " | ".join(solvers) + " | comcore's departures |",
         "|---|---|" + "---|" * len(solvers) + "---|",
     ]
     maps = list(dict.fromkeys(name for name, _ in cells))  # (the run's order of maps)
