@@ -33,6 +33,7 @@ COLUMNS = (
     "departures",
     "path_cells",
     "makespan",
+    "cost_ratio",
     "peak_mb",
     "conflict_free",
     "motion_valid",
@@ -239,6 +240,9 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
         "breaches (`solve --mending-rounds 0`): quicker in dense traffic, with more Rule 2(b) departures.",
         f"On the paper's scenes, *{LITERAL}* is the paper's literal method (`solve --method paper`): it",
         "judges no close quarters, so looks for no Rule 2(b) departures, and stops where SPEC §3's gaps stop it.",
+        "Where the peers run, *cost / bound* is a plan's sum of costs (each vessel's arrival step, a peer's final",
+        "waits left out) over the sum of each vessel's shortest way alone (`comcore.bench.lower_bound`): 1 is",
+        "no vessel delayed; every solver's plan is at least 1.",
     ]
     if any(r["suite"] == "movingai" and "-comcore-" in r["instance"] for r in rows):
         lines += [
@@ -248,8 +252,9 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
     lines += [
         "",
         "| suite | instance | solver | vessels | solved | total | phase 1 | phase 2 | iterations | steps added |"
-        " Rule 2(b) departures | path cells | makespan | peak MB | conflict-free | motion-valid | note |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        " Rule 2(b) departures | path cells | makespan | cost / bound | peak MB | conflict-free | motion-valid"
+        " | note |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         peak = r.get("peak_mb")
@@ -257,7 +262,7 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
             f"| {r['suite']} | {r['instance']} | {r['solver']} | {r['vessels']} | {'yes' if r.get('solved') else 'no'} "
             f"| {ms(r.get('total_s'))} | {ms(r.get('phase1_s'))} | {ms(r.get('phase2_s'))} "
             f"| {r.get('iterations', '—')} | {r.get('steps_added', '—')} | {_dash(r.get('departures'))} "
-            f"| {r.get('path_cells', '—')} | {r.get('makespan', '—')} "
+            f"| {r.get('path_cells', '—')} | {r.get('makespan', '—')} | {_ratio(r.get('cost_ratio'))} "
             f"| {'—' if peak is None else f'{peak:.1f}'} | {_yn(r.get('conflict_free'))} "
             f"| {_yn(r.get('motion_valid'))} "
             f"| {r.get('note', '')} |"
@@ -275,6 +280,10 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
         lines += ["Milliseconds, the quickest in bold; first k agents, `stay`; a solver that failed at a smaller k"]
         lines += ["was not run. The peers solve a relaxed problem (see above).", "", *side_by_side(rows)]
     return "\n".join(lines) + "\n"
+
+
+def _ratio(v: Any) -> str:
+    return "—" if v is None else f"{v:.3f}"
 
 
 def _dash(v: Any) -> Any:

@@ -49,6 +49,7 @@ from pathlib import Path
 from typing import Any
 
 from comcore.bench import stopping
+from comcore.bench.lower_bound import cost_ratio, lower_bound
 from comcore.bench.machine import machine
 from comcore.bench.report import COLUMNS, NO_TARGETS, targets, write, write_csv
 from comcore.bench.solvers import LITERAL, OURS, SOLVE_ARGS, TRACED_UNDER_S, UNMENDED
@@ -484,12 +485,16 @@ def _measured(
     skipped = {s: failed[inst.family, s] for s in solvers if inst.family and (inst.family, s) in failed}
     run = tuple(s for s in solvers if s not in skipped)
     results = _in_turns(inst, run, time_limit) if run else {}
+    # Where solvers are compared (the peers' instances), each plan's sum of costs over the bound.
+    bound = lower_bound(inst.make()) if inst.peers and any(r.get("path_cells") for r in results.values()) else None
     out = []
     for name in solvers:
         if name in skipped:
             result = {"solved": False, "note": f"not run: failed at k={skipped[name]} on this map and scenario"}
         else:
             result = results[name]
+            if bound is not None and result.get("solved") and result.get("path_cells"):
+                result = {**result, "cost_ratio": cost_ratio(result["path_cells"], inst.vessels, bound)}
         out.append({**base, "solver": name, **result})
         if name not in skipped:
             _note_failure(inst, out[-1], failed)
