@@ -106,7 +106,7 @@ def plot(path: Path, rows: list[dict[str, Any]]) -> None:
                 labels.append(name)
             ax.legend(handles, labels, fontsize=6.5, loc="best", ncol=2)
         elif ax.get_lines():
-            ax.legend(fontsize=7, loc="upper left")
+            ax.legend(fontsize=7, loc="upper left" if ax is left else "best")  # (the peers panel: clear of its lines)
         else:  # (a run of some suites only: say so rather than leave the panel blank)
             ax.text(0.5, 0.5, "not in this run", transform=ax.transAxes, ha="center", va="center", color="gray")
     left.set_ylabel("time to solve (s)")
