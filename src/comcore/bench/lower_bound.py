@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from collections import deque
 
+from comcore.model.geometry import DELTAS
 from comcore.model.scenario import Scenario
 
 __all__ = ["lower_bound", "cost_ratio"]
@@ -39,7 +40,8 @@ def lower_bound(scenario: Scenario) -> int:
         found = None
         while todo and found is None:  # (each water cell entered once: bounded by the grid)
             x, y = todo.popleft()
-            for n in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            for dx, dy in DELTAS:
+                n = (x + dx, y + dy)
                 if n not in steps and grid.is_water(n):
                     steps[n] = steps[(x, y)] + 1
                     if n == v.goal:

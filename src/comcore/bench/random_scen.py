@@ -34,7 +34,7 @@ import math
 import random
 from collections.abc import Sequence
 
-from comcore.model.geometry import Cell
+from comcore.model.geometry import DELTAS, Cell
 from comcore.model.grid import Grid
 
 __all__ = ["largest_region", "optimal_length", "random_agents", "scen_text", "MOST_AGENTS"]
@@ -46,13 +46,7 @@ _SQRT2 = math.sqrt(2.0)
 #: to 8 decimals: with ``√2`` itself, 83 of their 870 lines read one in the eighth decimal off (24 + 7√2
 #: is 33.899494937: the file has 33.89949493). With this, all 870 read the same.
 _FILES_SQRT2 = 1.414213562
-_SIDES = ((1, 0), (-1, 0), (0, 1), (0, -1))
 _MOVES = tuple((dx, dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if dx or dy)
-
-
-def _open(grid: Grid, cell: Cell) -> bool:
-    x, y = cell
-    return 0 <= x < grid.width and 0 <= y < grid.height and cell not in grid.obstacles
 
 
 def largest_region(grid: Grid) -> list[Cell]:
@@ -62,16 +56,16 @@ def largest_region(grid: Grid) -> list[Cell]:
     best: list[Cell] = []
     for x in range(grid.width):
         for y in range(grid.height):
-            if (x, y) in seen or not _open(grid, (x, y)):
+            if (x, y) in seen or not grid.is_water((x, y)):
                 continue
             region, todo = [], [(x, y)]
             seen.add((x, y))
             while todo:  # (each open cell is entered once: bounded by the map)
                 cx, cy = todo.pop()
                 region.append((cx, cy))
-                for dx, dy in _SIDES:
+                for dx, dy in DELTAS:
                     n = (cx + dx, cy + dy)
-                    if n not in seen and _open(grid, n):
+                    if n not in seen and grid.is_water(n):
                         seen.add(n)
                         todo.append(n)
             if len(region) > len(best):
@@ -110,7 +104,7 @@ def _shortest(grid: Grid, start: Cell, goal: Cell) -> tuple[int, int] | None:
         x, y = cell
         for dx, dy in _MOVES:
             n = (x + dx, y + dy)
-            if not _open(grid, n) or (dx and dy and not (_open(grid, (x + dx, y)) and _open(grid, (x, y + dy)))):
+            if not grid.is_water(n) or (dx and dy and not (grid.is_water((x + dx, y)) and grid.is_water((x, y + dy)))):
                 continue
             nd = d + (_SQRT2 if dx and dy else 1.0)
             if nd < best.get(n, math.inf) - 1e-9:
