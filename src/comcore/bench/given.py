@@ -34,7 +34,7 @@ from comcore.errors import InputError
 from comcore.model.grid import Grid
 from comcore.stats import share
 
-__all__ = ["AGENTS", "given_instances", "parse_agents", "by_map", "map_of", "MOST_AGENTS"]
+__all__ = ["AGENTS", "given_instances", "parse_agents", "by_map", "map_of", "family_of", "MOST_AGENTS"]
 
 #: ``--agents`` when not given: the fleet sizes of the bench's own MovingAI instances.
 AGENTS = (10, 20, 40, 80)
@@ -137,7 +137,7 @@ def side_by_side(rows: list[dict[str, Any]]) -> list[str]:
     cells: dict[tuple[str, int], dict[str, dict[str, Any]]] = {}
     for r in rows:
         if r["suite"] == "movingai":
-            cells.setdefault((r.get("family") or r["instance"].rsplit("-k", 1)[0], r["vessels"]), {})[r["solver"]] = r
+            cells.setdefault((family_of(r), r["vessels"]), {})[r["solver"]] = r
     if not cells:
         return []
     solvers = list(dict.fromkeys(r["solver"] for r in rows if r["suite"] == "movingai"))
@@ -165,4 +165,14 @@ def side_by_side(rows: list[dict[str, Any]]) -> list[str]:
 
 def map_of(row: dict[str, Any]) -> str:
     """A MovingAI row's map: its file's stem (a row made elsewhere: its instance's name without ``-kN``)."""
-    return str(row.get("map") or row["instance"].rsplit("-k", 1)[0])
+    return str(row.get("map") or _stem(row))
+
+
+def family_of(row: dict[str, Any]) -> str:
+    """A MovingAI row's family, its map and scenario file (a row made elsewhere: its instance's name
+    without ``-kN``)."""
+    return str(row.get("family") or _stem(row))
+
+
+def _stem(row: dict[str, Any]) -> str:
+    return str(row["instance"].rsplit("-k", 1)[0])

@@ -8,7 +8,7 @@ import io
 from pathlib import Path
 from typing import Any
 
-from comcore.bench.given import by_map, map_of, side_by_side
+from comcore.bench.given import by_map, family_of, map_of, side_by_side
 from comcore.bench.machine import machine
 from comcore.bench.plot import plot
 from comcore.bench.solvers import LITERAL, TRACED_UNDER_S, UNMENDED
@@ -270,7 +270,7 @@ def _markdown(rows: list[dict[str, Any]], partial: bool = False, stopped: str | 
     families: dict[str, set[str]] = {}
     for r in rows:
         if r["suite"] == "movingai":
-            families.setdefault(map_of(r), set()).add(r.get("family") or r["instance"].rsplit("-k", 1)[0])
+            families.setdefault(map_of(r), set()).add(family_of(r))
     if any(len(f) > 1 for f in families.values()):  # (a map with several scenario files: --movingai)
         lines += ["", "## MovingAI, by map and fleet size", ""]
         lines += ["Each map's scenario files, first k agents; a solver that failed one at a smaller k was not run."]
