@@ -396,3 +396,20 @@ def test_the_machine_is_said_with_its_processor_from_cpuinfo_or_platform(tmp_pat
 
     fallback = platform.processor() or platform.machine() or "unknown processor"
     assert processor(info) == fallback and processor(tmp_path / "none") == fallback
+
+
+def test_the_progress_lines_keep_one_column_for_the_solver_however_long_the_names(tmp_path, monkeypatch):
+    long_name = "transit-7-n2-with-a-name-longer-than-the-column-was"
+
+    def two(quick):
+        yield bench_run.Instance("scaling", "transit-7-n2", bench_run._transit(1, 7, 2, 0.0), 2, 7, 0.0)
+        yield bench_run.Instance("scaling", long_name, bench_run._transit(2, 7, 2, 0.0), 2, 7, 0.0)
+
+    monkeypatch.setattr(bench_run, "instances", two)
+    said: list[str] = []
+    rows = bench_run.run_bench(tmp_path, peers=False, time_limit=20, echo=said.append)
+    lines = [s for s in said if s.startswith("  scaling ")]
+    assert len(lines) == len(rows) == 2
+    # (each line: the suite, the name, then the solver at the same column, past the longest name)
+    columns = {line.index(" comcore ") for line in lines}
+    assert len(columns) == 1 and columns.pop() > lines[1].index(long_name) + len(long_name) - 1

@@ -380,6 +380,7 @@ def run_bench(
     there = {i.name for i in picked if set(_solvers(i, peer_names)) <= {r["solver"] for r in kept.get(i.name, ())}}
     if resume:
         echo(f"resuming {out / 'bench.csv'}: {len(there)} of {len(picked)} instances there already, not run again")
+    width = max([_NAME_WIDTH, *(len(i.name) for i in picked)])  # (the progress lines' name column: one width)
     try:
         with stopping.interruptible():
             for inst in picked:
@@ -392,7 +393,7 @@ def run_bench(
                     measured = _measured(inst, _solvers(inst, peer_names), failed, time_limit)
                 for row in measured:
                     rows.append(row)
-                    echo(_line(row))
+                    echo(_line(row, width))
                 write_csv(out, rows)  # (kept as they are measured: a run stopped later, or killed, keeps these)
     except KeyboardInterrupt:  # (Ctrl-C: what was measured is written, then the interrupt goes on)
         done = len({r["instance"] for r in rows})
@@ -452,10 +453,15 @@ def _in_turns(
     return best
 
 
-def _line(r: dict[str, Any]) -> str:
+#: The progress lines' name column at least (the built-in suite's names fit); a run's longest name widens it.
+_NAME_WIDTH = 28
+
+
+def _line(r: dict[str, Any], width: int = _NAME_WIDTH) -> str:
+    """A row's progress line, its instance name in a column ``width`` wide."""
     t = r.get("total_s")
     return (
-        f"  {r['suite']:<9} {r['instance']:<28} {r['solver']:<16} "
+        f"  {r['suite']:<9} {r['instance']:<{width}} {r['solver']:<16} "
         f"{'solved' if r.get('solved') else 'FAILED'} {'' if t is None else f'{t * 1000:9.1f} ms'} {r.get('note', '')}"
     )
 
