@@ -42,7 +42,11 @@ def test_the_movingai_suite_runs_every_shipped_map_and_says_which_scenarios_comc
         made = inst.map not in ("random-32-32-10", "random-32-32-20")  # (the benchmark gave only these two's)
         assert inst.name == f"{inst.map}{'-comcore-1' if made else ''}-k{inst.vessels}"
         assert inst.peers and inst.family == inst.name.rsplit("-k", 1)[0]
-    assert {i.vessels for i in full} == {10, 20, 40, 80} and len(full) == 28
+    # 10 to 80 agents on every map; on the benchmark's own two files on to 320 (crowds published results run)
+    sizes = {m: sorted(i.vessels for i in full if i.map == m) for m in maps}
+    for m, ks in sizes.items():
+        assert ks == ([10, 20, 40, 80, 160, 320] if m in ("random-32-32-10", "random-32-32-20") else [10, 20, 40, 80])
+    assert len(full) == 32
     rooms = next(i for i in full if i.name == "room-32-32-4-comcore-1-k40")
     sc = rooms.make()
     assert len(sc.vessels) == 40 and sc.grid == read_map(data_path("room-32-32-4.map"))

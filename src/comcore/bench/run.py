@@ -132,18 +132,27 @@ def _movingai(map_name: str, scen: str, k: int) -> Callable[[], Scenario]:
     return make
 
 
-#: The MovingAI suite's maps and scenario files (``data/mapf``): the benchmark's own ``random-1`` of
-#: the two maps it came with, then a scenario made the benchmark's way (``-comcore-1``:
+#: The fleet sizes of the MovingAI suite on each map (the first k agents of its scenario file).
+MOVINGAI_AGENTS = (10, 20, 40, 80)
+#: On the benchmark's own two scenario files, on to the crowds published results run them at: where
+#: comcore stops keeping up with lacam is part of the comparison (session 33: from about 160 agents on
+#: ``random-32-32-10``, 6 × at 240; at 320 on ``random-32-32-20`` no vessel order works, and lacam
+#: takes 8.6 s). About four minutes of a whole run.
+CROWD_AGENTS = (*MOVINGAI_AGENTS, 160, 320)
+
+#: The MovingAI suite's maps, scenario files and fleet sizes (``data/mapf``): the benchmark's own
+#: ``random-1`` of the two maps it came with, then a scenario made the benchmark's way (``-comcore-1``:
 #: :mod:`comcore.bench.random_scen`) for each other map of the benchmark the project has — open,
-#: rooms and doors, a larger random map, a warehouse's aisles, a game's caves. A quick run takes the first.
+#: rooms and doors, a larger random map, a warehouse's aisles, a game's caves. A quick run takes the
+#: first, at 10 and 20 agents.
 MOVINGAI = (
-    ("random-32-32-10.map", "random-32-32-10-random-1.scen"),
-    ("random-32-32-20.map", "random-32-32-20-random-1.scen"),
-    ("empty-32-32.map", "empty-32-32-comcore-1.scen"),
-    ("room-32-32-4.map", "room-32-32-4-comcore-1.scen"),
-    ("random-64-64-10.map", "random-64-64-10-comcore-1.scen"),
-    ("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-comcore-1.scen"),
-    ("den312d.map", "den312d-comcore-1.scen"),
+    ("random-32-32-10.map", "random-32-32-10-random-1.scen", CROWD_AGENTS),
+    ("random-32-32-20.map", "random-32-32-20-random-1.scen", CROWD_AGENTS),
+    ("empty-32-32.map", "empty-32-32-comcore-1.scen", MOVINGAI_AGENTS),
+    ("room-32-32-4.map", "room-32-32-4-comcore-1.scen", MOVINGAI_AGENTS),
+    ("random-64-64-10.map", "random-64-64-10-comcore-1.scen", MOVINGAI_AGENTS),
+    ("warehouse-10-20-10-2-1.map", "warehouse-10-20-10-2-1-comcore-1.scen", MOVINGAI_AGENTS),
+    ("den312d.map", "den312d-comcore-1.scen", MOVINGAI_AGENTS),
 )
 
 
@@ -171,11 +180,11 @@ def instances(quick: bool) -> Iterator[Instance]:
         yield Instance("peers", f"random-32-n{n}-stay", _random_stay(1, 32, n), n, 32, 0.0, peers=True)
     from comcore.bench.movingai import blocked_share, data_path, read_map
 
-    for map_name, scen in MOVINGAI[:1] if quick else MOVINGAI:
+    for map_name, scen, agents in MOVINGAI[:1] if quick else MOVINGAI:
         stem, grid = Path(map_name).stem, read_map(data_path(map_name))
         side, land = max(grid.width, grid.height), blocked_share(grid)
         named = stem if scen.endswith("-random-1.scen") else Path(scen).stem  # (a made one says so)
-        for k in (10, 20) if quick else (10, 20, 40, 80):
+        for k in (10, 20) if quick else agents:
             yield Instance(
                 "movingai",
                 f"{named}-k{k}",
