@@ -351,6 +351,11 @@ def test_the_movingai_panel_draws_each_map_up_to_four_and_the_median_over_all_pa
     assert two["a", "comcore"] == [(10, 0.02), (20, 0.04)]  # (the median of the three files' times)
     six = movingai_series(rows([f"m{n}" for n in range(6)]))
     assert list(six) == [("all 6 maps", "comcore")] and six["all 6 maps", "comcore"] == [(10, 0.02), (20, 0.04)]
+    # A k run on fewer maps (the built-in suite's crowds, on two of its seven) says on how many.
+    crowds = [{**r, "vessels": 40} for r in rows(["m0", "m1"]) if r["vessels"] == 20]
+    seven = movingai_series(rows([f"m{n}" for n in range(7)]) + crowds)
+    assert list(seven) == [("all 7 maps (k = 40: 2)", "comcore")]
+    assert seven["all 7 maps (k = 40: 2)", "comcore"] == [(10, 0.02), (20, 0.04), (40, 0.04)]
     # A file not solved counts as slower than any: one of three moves the median up (to the slower
     # of the two solved), two of three leave no point at that k (not the median of the one solved).
     one = movingai_series(rows(["a"], unsolved={("a", 0, 20)}))

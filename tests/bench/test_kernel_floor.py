@@ -1,16 +1,11 @@
 """benchmarks/kernel_floor.py: the compiled calls of a solve, recorded by phase and replayed faithfully."""
 
-import importlib.util
-from pathlib import Path
-
 import pytest
 
 from comcore.planning import compiled
+from tests.scripts import script
 
-ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("kernel_floor", ROOT / "benchmarks" / "kernel_floor.py")
-floor = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(floor)
+floor = script("kernel_floor")
 
 pytestmark = pytest.mark.skipif(not compiled.ENABLED, reason="the compiled loops are not installed")
 

@@ -120,13 +120,16 @@ def movingai_series(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[tu
     failure) counted as slower than any time — so a k where it solved half the files or fewer has no
     point, rather than the median of the few it solved. Past as many maps as there are line styles
     (the whole benchmark has some thirty) the lines would be a tangle: then one line a solver, the
-    median over every map's files, named ``all N maps`` (``bench.md``'s table keeps each map)."""
+    median over every map's files, named ``all N maps`` — and, where some k ran on fewer maps (the
+    built-in suite's 160 and 320 agents, on the benchmark's own two files), how many there
+    (``all 7 maps (k = 160, 320: 2)``). ``bench.md``'s table keeps each map."""
     movingai = [r for r in rows if r["suite"] == "movingai"]
     names = {map_of(r) for r in movingai}
     pooled = len(names) > len(_MAP_LINES)
+    label = _pooled_label(movingai, len(names)) if pooled else ""
     times: dict[tuple[str, str], dict[int, list[float]]] = {}
     for r in movingai:
-        key = (f"all {len(names)} maps" if pooled else map_of(r), r["solver"])
+        key = (label if pooled else map_of(r), r["solver"])
         solved = r.get("solved") and r.get("total_s")
         times.setdefault(key, {}).setdefault(r["vessels"], []).append(r["total_s"] if solved else math.inf)
     out = {}
@@ -135,3 +138,15 @@ def movingai_series(rows: list[dict[str, Any]]) -> dict[tuple[str, str], list[tu
         if pts := [(k, t) for k, t in pts if t < math.inf]:
             out[key] = pts
     return out
+
+
+def _pooled_label(movingai: list[dict[str, Any]], maps: int) -> str:
+    """``all N maps``, and the ks that ran on fewer of them, with how many: ``all 7 maps (k = 160, 320: 2)``."""
+    per_k: dict[int, set[str]] = {}
+    for r in movingai:
+        per_k.setdefault(r["vessels"], set()).add(map_of(r))
+    fewer = sorted(k for k, ran in per_k.items() if len(ran) < maps)
+    if not fewer:
+        return f"all {maps} maps"
+    counts = " or ".join(str(n) for n in sorted({len(per_k[k]) for k in fewer}))
+    return f"all {maps} maps (k = {', '.join(str(k) for k in fewer)}: {counts})"
