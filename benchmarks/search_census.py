@@ -12,7 +12,7 @@ found a plan, and whether it spent its whole budget. Prints one table an instanc
 expansions and kernel time for each kind, beside the solve's time.
 
 Session 33 found with it where a crowd's time goes: 320 agents of MovingAI ``random-32-32-10``
-(``--instance random-32-32-10-k320 --mending-rounds 0``) spend 3.8 of their 8.0 s in 290 soft
+(``--instance random-32-32-10-k320 --mending-rounds 0``) spend 3.8 of their 8.0 s in 291 soft
 searches that come back empty after their whole budget of 20 000 expansions, in the fleet plan and
 after it (docs/bench.md, Session 33).
 """

@@ -135,9 +135,9 @@ def _movingai(map_name: str, scen: str, k: int) -> Callable[[], Scenario]:
 #: The fleet sizes of the MovingAI suite on each map (the first k agents of its scenario file).
 MOVINGAI_AGENTS = (10, 20, 40, 80)
 #: On the benchmark's own two scenario files, on to the crowds published results run them at: where
-#: comcore stops keeping up with lacam is part of the comparison (session 33: from about 160 agents on
-#: ``random-32-32-10``, 6 × at 240; at 320 on ``random-32-32-20`` no vessel order works, and lacam
-#: takes 8.6 s). About four minutes of a whole run.
+#: comcore stops keeping up with lacam is part of the comparison (session 33's run: 25 × lacam's time
+#: at 320 agents on ``random-32-32-10``; on ``random-32-32-20`` 5 × at 160, and at 320 no vessel order
+#: works, where lacam takes 9.5 s). About four minutes of a whole run (docs/bench.md, Session 33).
 CROWD_AGENTS = (*MOVINGAI_AGENTS, 160, 320)
 
 #: The MovingAI suite's maps, scenario files and fleet sizes (``data/mapf``): the benchmark's own
