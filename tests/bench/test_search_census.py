@@ -34,8 +34,10 @@ def test_a_crowds_searches_are_counted_once_each_by_stage_and_put_back(monkeypat
         for attr in ("search", "search_reading"):
             monkeypatch.setattr(kernels, attr, seeing(getattr(kernels, attr)))
         seconds, counts = census._census(sc, None)
+        # Everything put back as the census found it: the fleet plan, and the kernels (here, the wrappers above).
+        assert repair._prioritised.__name__ == "_prioritised"
+        assert all("seeing" in getattr(kernels, attr).__qualname__ for attr in ("search", "search_reading"))
         monkeypatch.undo()
-        assert repair._prioritised.__name__ == "_prioritised" and "counted" not in repr(kernels.search)
         assert solve(sc).paths is not None  # (the solver as it was)
     finally:
         compiled.prefer(kept)
