@@ -265,7 +265,8 @@ def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(m
 
     monkeypatch.setattr(bench_run, "_in_child", fake)
     inst = bench_run.Instance("peers", "random-8-n4", bench_run._random_stay(1, 8, 4), 4, 8, 0.0, peers=True)
-    best = bench_run._in_turns(inst, ("comcore", "comcore-unmended", "lacam", "pibt", "cbs"), 60)
+    sc = inst.make()
+    best = bench_run._in_turns(inst, sc, ("comcore", "comcore-unmended", "lacam", "pibt", "cbs"), 60)
     assert calls[:5] == ["comcore", "comcore-unmended", "lacam", "pibt", "cbs"]
     assert calls[5:8] == ["comcore", "comcore-unmended", "lacam"]
     assert best["comcore-unmended"]["total_s"] == 0.1
@@ -273,7 +274,7 @@ def test_comcore_and_the_peers_are_timed_in_turn_and_each_ones_best_round_kept(m
     assert calls.count("cbs") == 1  # failed: not run again
     assert best["comcore"]["total_s"] == 0.1 and best["lacam"]["total_s"] == 1.5
     assert not best["cbs"]["solved"] and list(best) == ["comcore", "comcore-unmended", "lacam", "pibt", "cbs"]
-    one = bench_run._in_turns(inst, ("comcore",), 60)  # no peers: one round
+    one = bench_run._in_turns(inst, sc, ("comcore",), 60)  # no peers: one round
     assert one["comcore"]["round"] == 3
 
 
@@ -289,7 +290,7 @@ def test_the_time_limit_is_the_solvers_alone_not_the_making_of_the_scene():
         return make()
 
     inst = bench_run.Instance("scaling", "slow-to-make", slow_make, 4, 8, 0.0)
-    result = bench_run._in_turns(inst, ("comcore",), 1.0)["comcore"]
+    (result,) = bench_run._measured(inst, ("comcore",), {}, 1.0)
     assert result["solved"] and result["total_s"] < 1.0
 
 

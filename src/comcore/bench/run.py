@@ -435,16 +435,10 @@ def _ours_on(inst: Instance) -> tuple[str, ...]:
     return ("comcore", LITERAL) if inst.suite == "paper" else ("comcore",)
 
 
-def _in_turns(
-    inst: Instance, solvers: tuple[str, ...], limit: float, sc: Scenario | None = None
-) -> dict[str, dict[str, Any]]:
-    """Each of ``solvers`` on ``inst`` (its scene ``sc``, if made already) in a child, in turn,
-    :data:`PEER_ROUNDS` rounds when there are peers; each one's best round (a failed or slow one is
-    not run again)."""
+def _in_turns(inst: Instance, sc: Scenario, solvers: tuple[str, ...], limit: float) -> dict[str, dict[str, Any]]:
+    """Each of ``solvers`` on ``inst``'s scene ``sc`` in a child, in turn, :data:`PEER_ROUNDS` rounds
+    when there are peers; each one's best round (a failed or slow one is not run again)."""
     best: dict[str, dict[str, Any]] = {}
-    # The scene is made here, once, not in each child: the limit is the solver's, and making 1000
-    # random vessels on 256 × 256 takes 30–90 s (the generator reshuffles the water after each one).
-    sc = inst.make() if sc is None else sc
     for _ in range(PEER_ROUNDS if len(solvers) > 1 else 1):
         for name in solvers:
             if name in ("cbs", "wcbs") and inst.vessels > 50:
@@ -502,8 +496,11 @@ def _measured(
     }
     skipped = {s: failed[inst.family, s] for s in solvers if inst.family and (inst.family, s) in failed}
     run = tuple(s for s in solvers if s not in skipped)
-    sc = inst.make() if run else None  # (once: the solvers' scene, and the bound's)
-    results = _in_turns(inst, run, time_limit, sc) if sc is not None else {}
+    # The scene is made here, once, before any child is forked: the limit is the solver's, and making
+    # 1000 random vessels on 256 × 256 takes 30–90 s (the generator reshuffles the water after each
+    # one). The solvers and the lower bound read the same scene.
+    sc = inst.make() if run else None
+    results = _in_turns(inst, sc, run, time_limit) if sc is not None else {}
     # Where solvers are compared (the peers' instances), each plan's sum of costs over the bound.
     bound = (
         lower_bound(sc)
