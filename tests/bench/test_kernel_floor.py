@@ -23,7 +23,11 @@ def test_every_compiled_call_of_a_solve_is_recorded_by_phase_and_replays_as_it_r
         compiled.prefer(kept)
     assert measured["phase1_s"] > 0 and measured["phase2_s"] > 0
     names = {phase: [kernel.__name__ for kernel, _ in made] for phase, made in calls.items()}
-    assert names["phase 1"] == ["find_path"] * len(scene.vessels)  # one A* a vessel, nothing else
+    assert names["phase 1"] == ["find_paths"]  # every vessel's A* in one call, nothing else
+    kernel, call = calls["phase 1"][0]
+    cells, offsets, failed = kernel(*call)  # (replayed: the fleet's paths end to end, in id order)
+    lengths = [len(answer.initial_paths[v]) for v in sorted(answer.initial_paths)]
+    assert failed == -1 and (offsets[1:] - offsets[:-1]).tolist() == lengths
     searches = [call for kernel, call in calls["phase 2"] if kernel.__name__ == "search"]
     assert len(searches) >= answer.iterations  # (every replan searches at least once)
     assert "plan_clean" in names["other"]  # the validation of the answer: neither phase

@@ -467,6 +467,41 @@ def test_phase_one_finds_the_same_paths_compiled(seed, width, height, land):
         assert got[0] == got[1]
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 10_000), st.integers(2, 30), st.integers(2, 30), st.sampled_from([0.0, 0.2, 0.4]))
+def test_phase_one_of_a_fleet_in_one_call_finds_each_vessels_own_path(seed, width, height, land):
+    """``plan_all``'s one compiled call for the fleet (one thread: ``astar._plan_batched``) gives each
+    vessel the path her own search in Python finds — a start on her goal, and paths long enough to
+    grow the call's rows, included — with their arrays noted, or refuses the first vessel in id order
+    that has none, as the Python searches do."""
+    rng = random.Random(seed)
+    cells = [(x, y) for x in range(width) for y in range(height)]
+    grid = Grid(width, height, obstacles=frozenset(c for c in cells if rng.random() < land))
+    water = [c for c in cells if c not in grid.obstacles] or [(0, 0)]
+    fleet = []
+    for k in range(rng.randint(1, 12)):
+        start = rng.choice(water)
+        goal = start if rng.random() < 0.15 else rng.choice(water)
+        fleet.append(Vessel(f"v{rng.randint(0, 99):02d}-{k}", start, goal, rng.choice([None, *Heading])))
+    got = []
+    for on in (False, True):
+        with compiled(on), path_arrays.kept():
+            try:
+                paths = plan_all(grid, tuple(fleet))
+            except NoPathError as exc:
+                got.append(str(exc))
+                continue
+            got.append(paths)
+            if on:
+                for path in paths.values():
+                    noted = path_arrays._noted(path)
+                    assert noted is not None
+                    assert [a.tolist() for a in noted] == [[x for x, _ in path], [y for _, y in path]]
+    assert got[0] == got[1]
+    if isinstance(got[0], dict):
+        assert list(got[0]) == sorted(v.id for v in fleet)
+
+
 def test_a_long_phase_one_search_grows_its_heap_and_finds_the_same_path_compiled():
     """Around a wall with one gap, far from the straight line: tens of thousands of states, so that
     the kernel's heap and state list (room for 1 024 at first) grow between runs of its loop."""

@@ -185,10 +185,16 @@ def test_a_trial_change_is_judged_as_if_it_were_entered(fleet, trial, certified,
 
 
 @settings(max_examples=150, deadline=None)
-@given(fleets, st.lists(st.tuples(st.sampled_from(IDS), paths), max_size=3), st.sampled_from(list(AtGoal)))
-def test_the_breaches_are_those_of_every_pair_in_range(fleet, changes, at_goal):
+@given(
+    fleets,
+    st.lists(st.tuples(st.sampled_from(IDS), paths), max_size=3),
+    st.sampled_from(list(AtGoal)),
+    st.booleans(),
+)
+def test_the_breaches_are_those_of_every_pair_in_range(fleet, changes, at_goal, on):
     """The departures' episodes, judged on the pairs the watch holds a problem for, are every pair's
-    (also after plans changed: under ``stay`` a longer plan moves the horizon on)."""
+    (also after plans changed: under ``stay`` a longer plan moves the horizon on) — each pair's steps
+    in range found in Python or, with the loops on, with its walk in one compiled call."""
     index = FleetIndex(at_goal, headings({**fleet, **dict(changes)}), fleet)
     watch = ProblemWatch(index)
     for vid, path in changes:
@@ -196,4 +202,7 @@ def test_the_breaches_are_those_of_every_pair_in_range(fleet, changes, at_goal):
         watch.update(vid)
     tracks = index.tracks
     every = [ep for (a, b), steps in watch.pairs() for ep in first_breaches(a, b, tracks[a], tracks[b], steps)]
-    assert watch.breaches() == every
+    with compiled.within(on):
+        got = watch.breaches()
+    assert [repr(e) for e in got] == [repr(e) for e in every]
+    assert got == every

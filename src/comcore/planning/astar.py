@@ -21,6 +21,7 @@ import threading
 import time
 from functools import lru_cache
 from heapq import heappop, heappush
+from itertools import islice
 from typing import Protocol
 
 from comcore.errors import InputError, NoPathError
@@ -97,7 +98,7 @@ class HeadingAStar:
         heading = -1 if vessel.heading is None else int(vessel.heading)
         with tables.lock:  # (the search lets go of Python's lock: one search at a time in these tables)
             cells = astar_kernel.find_path(
-                tables.land, tables.g, tables.parent, tables.stamp, next(tables.marks),
+                tables.land, tables.g, tables.parent, tables.stamp, tables.take_marks(),
                 grid.width, grid.height, sx, sy, heading, gx, gy,
             )  # fmt: skip
         if not len(cells):
@@ -172,29 +173,57 @@ def plan_all(grid: Grid, vessels: tuple[Vessel, ...], finder: PathFinder | None 
     while it searches): once the searches so far have taken :data:`THREADED_FROM_S` each on
     average and :data:`THREADED_REST` vessels or more are left, the rest are shared out among the
     threads, each searching in tables of its own (the choice is made once, after
-    :data:`THREADED_SAMPLE` searches). The paths are the same either way, and so is a
-    failure: the vessel first in id order without a path is the one named."""
+    :data:`THREADED_SAMPLE` searches); else (and for a fleet too small to share out, or with one
+    thread) they are searched in one compiled call (:func:`_plan_batched`). The paths are the same
+    either way, and so is a failure: the vessel first in id order without a path is the one named."""
     order = sorted(vessels, key=lambda v: v.id)
     if finder is not None or not compiled.on():
         finder = finder or HeadingAStar()
         return {v.id: finder.find_path(grid, v) for v in order}
-    out: dict[str, Path] = {}
     n = threads()
+    if n == 1 or len(order) < THREADED_SAMPLE + 1 + THREADED_REST:
+        return _plan_batched(grid, order)  # (no choice to make: one thread)
+    out: dict[str, Path] = {}
     finder = HeadingAStar()
     started = 0.0
-    for k, v in enumerate(order):
+    for k, v in enumerate(order[: THREADED_SAMPLE + 1]):
         if k == 1:
             started = time.perf_counter()  # (timed from the second: the first builds the grid's tables)
-        elif (
-            n > 1
-            and k > THREADED_SAMPLE
-            and len(order) - k >= THREADED_REST
-            and time.perf_counter() - started >= THREADED_FROM_S * (k - 1)
-        ):
-            out.update(_plan_threaded(grid, order[k:], n))
-            break
         out[v.id] = finder.find_path(grid, v)
-    return out  # (in id order: the rest, from the threads, in id order after the first)
+    if time.perf_counter() - started >= THREADED_FROM_S * THREADED_SAMPLE:
+        out.update(_plan_threaded(grid, order[THREADED_SAMPLE + 1 :], n))
+    else:
+        out.update(_plan_batched(grid, order[THREADED_SAMPLE + 1 :]))
+    return out  # (in id order: the rest, from the threads or the batch, in id order after the first)
+
+
+def _plan_batched(grid: Grid, order: list[Vessel]) -> dict[str, Path]:
+    """``order``'s paths by one compiled call (:func:`astar_kernel.find_paths`: the same search for each,
+    in the grid's tables); raises the error of the first vessel in ``order`` that has no path. A call
+    a vessel cost ~7 µs of Python around a search of a few µs on open water (100 vessels on 32 × 32:
+    phase 1 ~1.2 ms)."""
+    k = compiled.loops()  # (numba: imported on the first search)
+    tables = _tables(grid)
+    fleet = k.np.array(
+        [(*v.start, -1 if v.heading is None else int(v.heading), *v.goal) for v in order], k.np.int64
+    ).reshape(-1, 5)
+    with tables.lock:  # (the search lets go of Python's lock: one search at a time in these tables)
+        mark0 = tables.take_marks(len(order))
+        cells, offsets, failed = k.astar_kernel.find_paths(
+            tables.land, tables.g, tables.parent, tables.stamp, mark0, grid.width, grid.height, fleet
+        )
+    xs, ys = cells[:, 0].copy(), cells[:, 1].copy()
+    at = offsets.tolist()
+    every = zip(xs.tolist(), ys.tolist(), strict=True)  # (the cells as tuples, made in C, path by path)
+    out: dict[str, Path] = {}
+    for i in range(len(at) - 1):
+        a, b = at[i], at[i + 1]
+        path = tuple(islice(every, b - a))
+        path_arrays.note(path, xs[a:b], ys[a:b])  # (read again by the watch and the index)
+        out[order[i].id] = path
+    if failed >= 0:
+        raise _no_path(order[failed])
+    return out
 
 
 def _plan_threaded(grid: Grid, order: list[Vessel], n: int) -> dict[str, Path]:

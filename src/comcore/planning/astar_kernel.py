@@ -9,16 +9,15 @@ tables are kept across the vessels of one grid and stamped per search instead of
 
 from __future__ import annotations
 
-import itertools
 import threading
 
 import numpy as np
 from numba import njit
 
-from comcore.planning.array_heap import grown, sift_down, sift_up
+from comcore.planning.array_heap import grown, grown_rows, sift_down, sift_up
 from comcore.planning.borrowed import borrowed
 
-__all__ = ["Tables", "find_path"]
+__all__ = ["Tables", "find_path", "find_paths"]
 
 _DX = (0, 1, 0, -1)
 _DY = (1, 0, -1, 0)
@@ -35,12 +34,17 @@ class Tables:
         self.g = np.zeros(states, np.int32)
         self.parent = np.full(states, -1, np.int32)
         self.stamp = np.zeros(states, np.int32)
-        # One stamp per search (next() on a count is atomic: two threads never share one). The search
-        # lets go of Python's lock (nogil), so two threads must not search in one set of tables at
-        # once: a search holds `lock` (two solves on one grid in two threads of the caller's take
-        # turns), and phase 1 on threads gives each thread tables of its own (:meth:`beside`).
-        self.marks = itertools.count(1)
+        # One stamp per search (:meth:`take_marks`, under `lock`). The search lets go of Python's lock
+        # (nogil), so two threads must not search in one set of tables at once: a search holds `lock`
+        # (two solves on one grid in two threads of the caller's take turns), and phase 1 on threads
+        # gives each thread tables of its own (:meth:`beside`).
+        self._marks = 0
         self.lock = threading.Lock()
+
+    def take_marks(self, n: int = 1) -> int:
+        """The first of ``n`` stamps for searches of their own in these tables (the caller holds :attr:`lock`)."""
+        self._marks += n
+        return self._marks - n + 1
 
     @classmethod
     def of_grid(cls, width: int, height: int, obstacles) -> Tables:  # type: ignore[no-untyped-def]
@@ -101,6 +105,39 @@ def find_path(land, g_of, parent, stamp, mark, width, height, sx, sy, heading, g
         out[i, 0], out[i, 1] = (k // 5) % width, (k // 5) // width
         k = parent[k]
     return out
+
+
+@njit(cache=True, nogil=True)
+def find_paths(land, g_of, parent, stamp, mark0, width, height, fleet):  # type: ignore[no-untyped-def]
+    """:func:`find_path` for each vessel ``k`` in turn — row ``k`` of ``fleet`` her start, heading (-1:
+    none) and goal ``(sx, sy, heading, gx, gy)``, her stamp ``mark0 + k``; a start on the goal: the one
+    cell — in one call: ``(cells, offsets, failed)``, vessel ``k``'s rows ``offsets[k]:offsets[k + 1]`` of
+    ``cells``; ``failed`` the first vessel with no path (``-1``: none), where the searches stop (the
+    vessels after it have no rows). Phase 1 of a fleet whose searches are short: each one's call from
+    Python cost about as much as the search (:func:`comcore.planning.astar.plan_all`)."""
+    n = fleet.shape[0]
+    offsets = np.zeros(n + 1, np.int64)
+    least = 0  # (the fewest cells the paths can have: room for them and a quarter more, grown if short)
+    for k in range(n):
+        least += abs(fleet[k, 0] - fleet[k, 3]) + abs(fleet[k, 1] - fleet[k, 4]) + 1
+    cells = np.empty((16 + least + least // 4, 2), np.int64)
+    used = 0
+    for k in range(n):
+        sx, sy, heading, gx, gy = fleet[k, 0], fleet[k, 1], fleet[k, 2], fleet[k, 3], fleet[k, 4]
+        if sx == gx and sy == gy:
+            path = np.empty((1, 2), np.int64)
+            path[0, 0], path[0, 1] = sx, sy
+        else:
+            path = find_path(land, g_of, parent, stamp, mark0 + k, width, height, sx, sy, heading, gx, gy)
+            if path.shape[0] == 0:
+                return cells[:used], offsets[: k + 1], k
+        m = path.shape[0]
+        if used + m > cells.shape[0]:
+            cells = grown_rows(cells, used, used + m)
+        cells[used : used + m] = path
+        used += m
+        offsets[k + 1] = used
+    return cells[:used], offsets, -1
 
 
 @njit(cache=True)

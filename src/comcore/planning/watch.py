@@ -256,7 +256,15 @@ class ProblemWatch:
         tracks, stay = self.index.tracks, self.index.stay
         last = max(tr.end for tr in tracks.values()) + 1 if tracks else 0  # (under stay: as `pairs`)
         out = []
-        for a, b in sorted(self.best.keys() | self._rows.keys()):
+        held = sorted(self.best.keys() | self._rows.keys())
+        if compiled.on():  # each pair's steps in range and its walk in one call
+            pair_breaches = compiled.loops().search_kernel.pair_breaches
+            for a, b in held:
+                ta, tb = tracks[a], tracks[b]
+                rows = pair_breaches(*ta.arrays(), ta.end, *tb.arrays(), tb.end, stay, last)
+                out.extend(_episode_of_row(a, b, row) for row in rows.tolist())
+            return out
+        for a, b in held:
             steps = _in_range_steps_small(tracks, [a, b], stay, last).get((a, b), [])
             out.extend(first_breaches(a, b, tracks[a], tracks[b], steps))
         return out
