@@ -84,7 +84,9 @@ _plans = st.dictionaries(
 )
 
 
-@pytest.mark.parametrize("compiled_pass", [False, True], ids=["numpy", "compiled"])
+@pytest.mark.parametrize(
+    "compiled_pass, dense", [(False, True), (True, True), (True, False)], ids=["numpy", "compiled", "compiled-sorting"]
+)
 @settings(max_examples=500, deadline=None)
 @example({"a": ((0, 0), (2, 0), (3, 0))}, set(), {"a": Heading.E}, AtGoal.LEAVE, False, False, False)  # a jump alone
 @example({"a": ((0, 0), (1, 0), (2, 0)), "b": ((1, 0), (0, 0), (0, 1))}, set(), {}, AtGoal.LEAVE, False, False, False)
@@ -99,10 +101,11 @@ _plans = st.dictionaries(
     st.booleans(),
 )
 def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
-    compiled_pass, plans, land, headings, at_goal, holds_allowed, report_holds, misplace_goal
+    compiled_pass, dense, plans, land, headings, at_goal, holds_allowed, report_holds, misplace_goal
 ):
     """The numpy passes (quick_checks), and the one compiled pass (quick_kernel) where the loops run
-    compiled, against the loops."""
+    compiled — its conflicts found step by step in tables of stamps, or (``dense`` off) by sorting —
+    against the loops."""
     vessels = tuple(
         Vessel(v, p[0], (p[-1][0], p[-1][1] + 1) if misplace_goal and v == "a" else p[-1], headings.get(v))
         for v, p in sorted(plans.items())
@@ -116,7 +119,11 @@ def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
     )
     kw = {"holds_allowed": holds_allowed, "reported_holds": reported}
     saved = validate.QUICK_FROM, validate.QUICK_IMPORT_FROM
+    kernel = compiled.loops().quick_kernel if compiled.ENABLED else None
+    most = kernel.STAMP_ROOM if kernel else None
     try:
+        if kernel and not dense:
+            kernel.STAMP_ROOM = 0
         validate.QUICK_FROM = validate.QUICK_IMPORT_FROM = 10**9  # the loops alone
         with compiled.within(False):
             plain = validate_plan(sc, plans, **kw)
@@ -127,6 +134,8 @@ def test_the_quick_pass_finds_a_plan_valid_exactly_when_the_loops_do(
             both = validate_plan(sc, plans, **kw)
     finally:
         validate.QUICK_FROM, validate.QUICK_IMPORT_FROM = saved
+        if kernel:
+            kernel.STAMP_ROOM = most
     assert both == plain
     if quick:
         assert plain == []

@@ -20,14 +20,26 @@ from comcore.planning.search_kernel import heading_of
 __all__ = ["plan_clean", "moves_clean"]
 
 
+#: The bytes a key of :func:`plan_clean`'s conflict check may take in its tables of the last step at
+#: which each cell was taken and each edge crossed each way (12 bytes a cell of the grid, whatever the
+#: plans' length): 32, what a key costs the sort it does otherwise (its keys, and numpy's sorted copy,
+#: of the cells and of the moves) — so the check's memory stays within the sort's, linear in the
+#: plans. Measured (the check alone, in a solve): 100 vessels on 32 × 32 0.40 → 0.13 ms, 200 on
+#: 64 × 64 2.6 → 0.34 ms, random 1000 on 256 × 256 22.5 → 4.4 ms (docs/bench.md, Session 34).
+STAMP_ROOM = 32
+
+
 @njit(cache=True)
-def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[no-untyped-def]
+def plan_clean(water, xs, ys, offsets, headings, holds, stay, room):  # type: ignore[no-untyped-def]
     """Whether the plans laid end to end in ``xs, ys`` (plan ``r`` at ``offsets[r]:offsets[r + 1]``,
     each at least one cell) keep to the water (``water[x, y]``, the grid's cells), keep the motion
     rule (SPEC §1: every step a move to a 4-neighbour or, with ``holds``, a hold; no move the
     reverse of the one before it, holds between them or not, nor of the initial heading
     ``headings[r]``, ``-1`` for none), and share no cell at a step and swap no cells between two
-    steps (``stay``: a vessel on her goal from her arrival to the longest plan's end)."""
+    steps (``stay``: a vessel on her goal from her arrival to the longest plan's end). A repeat is
+    found in tables of the last step at which each cell and edge was used, step by step, where they
+    take at most ``room`` bytes a key (:data:`STAMP_ROOM`; 0: never), else by sorting the keys: the
+    same answer."""
     width, height = water.shape
     for i in range(xs.shape[0]):
         x, y = xs[i], ys[i]
@@ -43,6 +55,9 @@ def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[n
     # Each vessel-step's (step, cell), and each move's (step, edge): a repeat is a conflict (two
     # moves along one edge between the same steps are a swap, or two vessels in one cell before).
     cells = width * height
+    keys = n * longest if stay else xs.shape[0]
+    if 12 * cells <= room * keys:
+        return _no_repeat(xs, ys, offsets, longest, width, cells, stay)
     taken = np.empty(n * longest if stay else xs.shape[0], np.int64)
     edges = np.empty(xs.shape[0], np.int64)
     m = e = 0
@@ -62,6 +77,32 @@ def plan_clean(water, xs, ys, offsets, headings, holds, stay):  # type: ignore[n
         for j in range(1, k):
             if ordered[j] == ordered[j - 1]:
                 return False
+    return True
+
+
+@njit(cache=True)
+def _no_repeat(xs, ys, offsets, longest, width, cells, stay):  # type: ignore[no-untyped-def]
+    """:func:`plan_clean`'s conflict check step by step, each cell and each edge (its lower cell, which
+    way) stamped with the step it was last used at: whether no key of the sort's is made twice."""
+    taken = np.zeros(cells, np.int32)
+    edges = np.zeros(2 * cells, np.int32)
+    for t in range(longest):
+        stamp = t + 1
+        for r in range(offsets.shape[0] - 1):
+            lo, hi = offsets[r], offsets[r + 1]
+            if t >= hi - lo and not stay:
+                continue
+            i = lo + min(t, hi - lo - 1)
+            c = ys[i] * width + xs[i]
+            if taken[c] == stamp:
+                return False
+            taken[c] = stamp
+            if t < hi - lo - 1 and (xs[i + 1] != xs[i] or ys[i + 1] != ys[i]):
+                d = ys[i + 1] * width + xs[i + 1]
+                e = min(c, d) * 2 + (xs[i + 1] == xs[i])
+                if edges[e] == stamp:
+                    return False
+                edges[e] = stamp
     return True
 
 

@@ -129,7 +129,10 @@ def _quickly_valid(
     if fast:
         water = quick_checks.water_of(scenario.grid)
         stay = scenario.at_goal is AtGoal.STAY
-        return bool(compiled.loops().quick_kernel.plan_clean(water, xs, ys, offsets, headings, holds_allowed, stay))
+        quick_kernel = compiled.loops().quick_kernel
+        return bool(
+            quick_kernel.plan_clean(water, xs, ys, offsets, headings, holds_allowed, stay, quick_kernel.STAMP_ROOM)
+        )
     if not quick_checks.cells_ok(scenario.grid, xs, ys):
         return False
     if not quick_checks.moves_ok(xs, ys, offsets, headings, holds=holds_allowed):
