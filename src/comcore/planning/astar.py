@@ -200,8 +200,8 @@ def plan_all(grid: Grid, vessels: tuple[Vessel, ...], finder: PathFinder | None 
 def _plan_batched(grid: Grid, order: list[Vessel]) -> dict[str, Path]:
     """``order``'s paths by one compiled call (:func:`astar_kernel.find_paths`: the same search for each,
     in the grid's tables); raises the error of the first vessel in ``order`` that has no path. A call
-    a vessel cost ~7 µs of Python around a search of a few µs on open water (100 vessels on 32 × 32:
-    phase 1 ~1.2 ms)."""
+    a vessel cost ~2 µs of Python more than its share of this one, around a search of a few µs on
+    open water (phase 1 alone, 100 vessels on 32 × 32: 0.57 ms a call a vessel, 0.34 ms in one)."""
     k = compiled.loops()  # (numba: imported on the first search)
     tables = _tables(grid)
     fleet = k.np.array(
