@@ -51,6 +51,7 @@ __all__ = [
     "fleet_first_look",
     "fleet_first_problems",
     "fleet_in_range",
+    "pair_breaches",
     "pair_first_look",
     "trial_first_problem",
     "vessel_problems",
@@ -266,7 +267,31 @@ def pair_first_look(xa, ya, ha, xb, yb, hb, stay):  # type: ignore[no-untyped-de
     if cb.shape[0] and cb[0] == BAD_MOVE:
         return 2, row
     end_a, end_b = xa.shape[0] - 1, xb.shape[0] - 1
-    last = max(end_a, end_b) + 1  # (as fleet_in_range: to the step after the last arrival)
+    steps = _steps_in_range(xa, ya, end_a, xb, yb, end_b, stay, max(end_a, end_b) + 1)  # (as fleet_in_range)
+    if steps.shape[0]:
+        rows = pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, True)
+        if rows.shape[0]:
+            row[:] = rows[0]
+    return 0, row
+
+
+@njit(cache=True)
+def pair_breaches(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, last):  # type: ignore[no-untyped-def]
+    """:func:`~comcore.planning.search_kernel.pair_problems` of every episode's first breach of two plans
+    (courses ``ca``, ``cb``), over their steps in range up to ``last``: the departures report's look at a
+    pair in one call (``ProblemWatch.breaches``; its steps found in Python were ~15 µs a pair, a plan
+    padded to the horizon and read cell by cell)."""
+    steps = _steps_in_range(xa, ya, end_a, xb, yb, end_b, stay, last)
+    return pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, False)
+
+
+@njit(cache=True)
+def _steps_in_range(xa, ya, end_a, xb, yb, end_b, stay, last):  # type: ignore[no-untyped-def]
+    """The steps ``0..last`` at which two plans (last steps ``end_a``, ``end_b``) are within range;
+    after her last step a vessel is moored on it (``stay``) or gone. On borrowed views of the plans
+    (:mod:`~comcore.planning.borrowed`: the caller holds them; ``_at`` would count their references
+    at every step)."""
+    xa, ya, xb, yb = borrowed(xa), borrowed(ya), borrowed(xb), borrowed(yb)
     steps = np.empty(last + 1, np.int64)
     m = 0
     for t in range(last + 1):
@@ -275,11 +300,7 @@ def pair_first_look(xa, ya, ha, xb, yb, hb, stay):  # type: ignore[no-untyped-de
         if _close(ax, ay, bx, by):
             steps[m] = t
             m += 1
-    if m:
-        rows = pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps[:m], True)
-        if rows.shape[0]:
-            row[:] = rows[0]
-    return 0, row
+    return steps[:m]
 
 
 @njit(cache=True)

@@ -28,7 +28,7 @@ from comcore.planning.fleet_arrays import zone_of
 from comcore.planning.huge_pages import ask_huge
 from comcore.planning.prefetch import prefetch
 
-__all__ = ["search", "search_reading", "breaches_from", "no_scratch", "violations", "pair_breaches"]
+__all__ = ["search", "search_reading", "breaches_from", "no_scratch", "violations"]
 
 _HEAD_ON, _A_GIVES_WAY, _B_GIVES_WAY, _NOT_JUDGED = 0, 1, 2, 3
 _FREE, _HOLD = 4, 5
@@ -1169,26 +1169,6 @@ def pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps, first_only)
         if n >= 0:
             return out[:n]
         rows *= 2
-
-
-@njit(cache=True)
-def pair_breaches(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, last):  # type: ignore[no-untyped-def]
-    """:func:`pair_problems` of every episode's first breach, over every step at which the two plans are
-    within range (``watch._in_range_steps_small``'s steps): ``0..last`` under ``stay``, each vessel moored
-    on her last cell after her last step, and under ``leave`` up to the earlier of their last steps.
-    The departures report's look at a pair in one call (the steps found in Python were ~15 µs a pair:
-    a plan padded to the horizon and walked cell by cell)."""
-    stop = last if stay else min(end_a, end_b)
-    steps = np.empty(max(0, stop + 1), np.int64)
-    n = 0
-    for t in range(stop + 1):
-        sa = t if t <= end_a else end_a
-        sb = t if t <= end_b else end_b
-        dx, dy = xa[sa] - xb[sb], ya[sa] - yb[sb]
-        if -_CQ <= dx <= _CQ and -_CQ <= dy <= _CQ:
-            steps[n] = t
-            n += 1
-    return pair_problems(xa, ya, ca, end_a, xb, yb, cb, end_b, stay, steps[:n], False)
 
 
 @njit(cache=True)

@@ -258,7 +258,7 @@ class ProblemWatch:
         out = []
         held = sorted(self.best.keys() | self._rows.keys())
         if compiled.on():  # each pair's steps in range and its walk in one call
-            pair_breaches = compiled.loops().search_kernel.pair_breaches
+            pair_breaches = compiled.loops().look_kernel.pair_breaches
             for a, b in held:
                 ta, tb = tracks[a], tracks[b]
                 rows = pair_breaches(*ta.arrays(), ta.end, *tb.arrays(), tb.end, stay, last)
